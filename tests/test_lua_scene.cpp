@@ -198,6 +198,10 @@ TEST_CASE("mistakes name the key and the line", "[lua][scene]") {
       {"scene:disc { x = 0, y = 0, radius = 1, material = 7 }", "no material with id 7"},
       {"scene:polygon { vertices = {{0, 0}, {1, 1}, {2, 0}, {1, 0.2}} }",
        "the polygon must be convex"},
+      {"scene:polygon { vertices = {{0, 1}, {0.588, -0.809}, {-0.951, 0.309}, {0.951, 0.309}, "
+       "{-0.588, -0.809}} }",
+       "key 'vertices' in scene:polygon: the polygon overlaps itself"},
+      {"scene:polygon { vertices = {{0, 0}, {1, 0}} }", "at least 3 vertices"},
       {"sand.scene { damping = { kind = 'sticky' } }", "key 'kind' in damping must be"},
       {"sand.scene { damping = { kind = 'local', c = 1 } }",
        "key 'c' in damping does not apply to kind 'local'"},

@@ -142,24 +142,24 @@ TEST_CASE("compile_walls reports a spline's deviation from its curve", "[spline]
 
 TEST_CASE("a disc rolls along a spline bed: energy within 1 %, no force spikes at the joints",
           "[spline]") {
-  // Bed y = 0.1 x^2 through 13 points (natural ends), cut with max_curvature = 0.004 rad per piece
-  // (pieces ~2 cm = the disc's radius, the minimum piece). A joint turning by theta kicks a disc
-  // rolling at v with a normal impulse ~ m v theta, a force ~ v theta sqrt(kn m) / pi = 2 % of
-  // m g here; a double contact at a joint would double the force, a missed one drop it to zero.
-  const double r = 0.02, kn = 1e5, g = 9.81, x0 = -0.8;
+  // Bowl y = x^2 through 13 points (natural ends), cut by the default rule (max_curvature 0.25
+  // rad per piece: pieces 0.12-0.35 m, deviating up to 12 mm from the curve). Were the disc to
+  // roll on the straight pieces, each joint turning by theta would kick it with a normal force
+  // ~ v theta sqrt(kn m) / pi (several m g here); discs touch the curve itself, so the force
+  // follows the smooth bed's and the energy is conserved.
+  const double r = 0.02, kn = 1e5, g = 9.81, x0 = -0.4;
   Scene s;
   s.add_material(test::material(2500, kn, 1.0, 0.5));
   std::vector<Vec2> bed;
-  for (int k = -6; k <= 6; ++k) bed.push_back({0.2 * k, 0.1 * 0.04 * k * k});
+  for (int k = -6; k <= 6; ++k) bed.push_back({0.1 * k, 0.01 * k * k});
   WallSpec w;
   w.kind = WallKind::Spline;
   w.points = bed;
-  w.max_curvature = 0.004;
   s.add_wall(w);
-  const CubicSpline2D sp(bed, false, 0, 0);
   const double m = 2500 * kPi * r * r;
+  const CubicSpline2D sp(bed, false, 0, 0);
   const Vec2 t0 = sp.d1(x0) / norm(sp.d1(x0)), n0 = perp(t0);
-  const Vec2 c0 = sp.point(x0) + n0 * (r - m * g * n0.y / kn);
+  const Vec2 c0 = sp.point(x0) + n0 * (r - m * g * n0.y / kn);  // resting, static overlap
   test::disc(s, c0.x, c0.y, r);
   Simulation sim(s);
   INFO(sim.walls().pieces.size() << " pieces, deviation " << sim.walls().wall_deviation[0] << " m");
@@ -168,9 +168,9 @@ TEST_CASE("a disc rolls along a spline bed: energy within 1 %, no force spikes a
     return e.kinetic + e.potential + e.strain;
   };
   const double e0 = mech(), drop = m * g * (c0.y - r);
-  double worst_energy = 0.0, worst_force = 0.0, x_max = -1.0;
+  double worst_energy = 0.0, worst_force = 0.0, worst_jump = 0.0, x_max = -1.0, fn_prev = -1.0;
   int max_contacts = 0;
-  while (sim.time() < 3.0) {
+  while (sim.time() < 2.0) {
     sim.step();
     x_max = std::max(x_max, sim.blocks().x[0]);
     worst_energy = std::max(worst_energy, std::abs(mech() - e0));
@@ -185,11 +185,16 @@ TEST_CASE("a disc rolls along a spline bed: energy within 1 %, no force spikes a
         sim.blocks().vx[0] * sim.blocks().vx[0] + sim.blocks().vy[0] * sim.blocks().vy[0];
     const double expect = m * (g * d.x / sp1 + v2 * kappa / (1.0 - r * kappa));
     worst_force = std::max(worst_force, std::abs(c[0].fn - expect));
+    if (fn_prev >= 0.0) worst_jump = std::max(worst_jump, std::abs(c[0].fn - fn_prev));
+    fn_prev = c[0].fn;
   }
   INFO("energy drift " << worst_energy / drop << " of the drop, force deviation "
-                       << worst_force / (m * g) << " m g, x_max " << x_max);
-  CHECK(x_max > 0.5);  // it rolled through the bottom and up the other side
+                       << worst_force / (m * g) << " m g, largest step-to-step change "
+                       << worst_jump / (m * g) << " m g, x_max " << x_max);
+  CHECK(sim.walls().pieces.size() > 8);  // the default rule really cut the bowl
+  CHECK(x_max > 0.3);                    // it rolled through the bottom and up the other side
   CHECK(max_contacts == 1);
   CHECK(worst_energy < 0.01 * drop);
   CHECK(worst_force < 0.05 * m * g);
+  CHECK(worst_jump < 0.01 * m * g);  // a joint kick would change fn by tens of % in one step
 }

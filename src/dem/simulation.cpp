@@ -323,6 +323,19 @@ std::uint64_t Simulation::searches() const { return w_->searches; }
 const Scene& Simulation::scene() const { return w_->scene; }
 const BlockArrays& Simulation::blocks() const { return w_->s.blocks; }
 const WallPieces& Simulation::walls() const { return w_->walls; }
+std::vector<std::vector<Vec2>> Simulation::polygon_outlines() const {
+  const BlockArrays& B = w_->s.blocks;
+  const ShapeStore& S = w_->s.shapes;
+  int max_id = -1;
+  for (std::size_t k = 0; k < B.size(); ++k) max_id = std::max(max_id, B.id[k]);
+  std::vector<std::vector<Vec2>> out(static_cast<std::size_t>(max_id + 1));
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    if (B.shape[k] < 0) continue;
+    const Vec2* v = S.vertices(B.shape[k]);
+    out[B.id[k]].assign(v, v + S.count(B.shape[k]));
+  }
+  return out;
+}
 bool Simulation::wall_alive(int id) const {
   return id >= 0 && id < static_cast<int>(w_->s.wall_alive.size()) && w_->s.wall_alive[id];
 }

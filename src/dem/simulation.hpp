@@ -68,6 +68,10 @@ class Simulation {
   const WallPieces& walls() const;
   bool wall_alive(int id) const;
   int index_of(int block_id) const;  // -1 if absent
+  // Polygon outlines by block id: body-frame vertices (counter-clockwise, about the centroid, at
+  // angle 0; world = centre + R(angle) v), as the engine uses them; empty for discs and for ids
+  // no longer present.
+  std::vector<std::vector<Vec2>> polygon_outlines() const;
 
   Energy energy() const;
   int contact_count() const;

@@ -13,30 +13,11 @@ int Frame::index_of(int block_id) const {
   return it == id.end() ? -1 : static_cast<int>(it - id.begin());
 }
 
-std::shared_ptr<const PolygonShapes> polygon_shapes(const dem::Scene& scene) {
-  auto shapes = std::make_shared<PolygonShapes>(scene.blocks.size());
-  bool any = false;
-  for (std::size_t k = 0; k < scene.blocks.size(); ++k) {
-    const dem::BlockSpec& b = scene.blocks[k];
-    if (b.kind != dem::BlockKind::Polygon || b.vertices.size() < 3) continue;
-    // Area centroid of the outline, then vertices relative to it, un-rotated by the start angle.
-    double a = 0, cx = 0, cy = 0;
-    const auto& v = b.vertices;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const dem::Vec2 p = v[i], q = v[(i + 1) % v.size()];
-      const double c = dem::cross(p, q);
-      a += c, cx += (p.x + q.x) * c, cy += (p.y + q.y) * c;
-    }
-    const dem::Vec2 centre = std::abs(a) > 0 ? dem::Vec2{cx / (3 * a), cy / (3 * a)} : v[0];
-    const double cs = std::cos(-b.angle), sn = std::sin(-b.angle);
-    for (const dem::Vec2& p : v) {
-      const dem::Vec2 d = p - centre;
-      (*shapes)[k].push_back({cs * d.x - sn * d.y, sn * d.x + cs * d.y});
-    }
-    any = true;
-  }
-  if (!any) return nullptr;
-  return shapes;
+std::shared_ptr<const PolygonShapes> polygon_shapes(const dem::Simulation& sim) {
+  auto shapes = std::make_shared<PolygonShapes>(sim.polygon_outlines());
+  for (const auto& outline : *shapes)
+    if (!outline.empty()) return shapes;
+  return nullptr;
 }
 
 FramePtr capture_frame(const dem::Simulation& sim, const FrameStats& st) {

@@ -79,7 +79,7 @@ struct FrameStats {
 
 // Copies the simulation's state into a new frame.
 FramePtr capture_frame(const dem::Simulation& sim, const FrameStats& stats);
-// Polygon outlines from a scene's block specs (empty entries for discs).
-std::shared_ptr<const PolygonShapes> polygon_shapes(const dem::Scene& scene);
+// Polygon outlines as the engine holds them (empty entries for discs); null without polygons.
+std::shared_ptr<const PolygonShapes> polygon_shapes(const dem::Simulation& sim);
 
 }  // namespace sand::gui

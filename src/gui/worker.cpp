@@ -139,7 +139,7 @@ void Worker::install(std::unique_ptr<dem::Simulation> sim, const QString& title,
   sim_ = std::move(sim);
   if (how == Install::Open) ++scene_serial_;
   title_ = title;
-  shapes_ = polygon_shapes(sim_->scene());
+  shapes_ = polygon_shapes(*sim_);
   steps_per_second_ = 0.0;
   publish_seconds_ = 0.0;
   publish(*sim_);

@@ -78,7 +78,7 @@ void Worker::openScript(const QString& path, const QString& title) {
     // its start the state Reset comes back to.
     ++scene_serial_;
     title_ = title;
-    shapes_ = polygon_shapes(s.scene());
+    shapes_ = polygon_shapes(s);
     markStart(s);
     script_built_ = true;
     rate_mark_ = Clock::now();

@@ -100,8 +100,8 @@ class TestRender : public QObject {
   }
 
   void polygons_are_drawn_from_their_outline_and_angle() {
-    // The engine has no polygon blocks yet: a hand-made frame with one square of side 2 m,
-    // turned by 45 degrees, so its corner points along +x (2^0.5 m = 14 px from the centre).
+    // A hand-made frame with one square of side 2 m, turned by 45 degrees, so its corner points
+    // along +x (2^0.5 m = 14 px from the centre).
     Frame f;
     f.x = {0}, f.y = {0}, f.x0 = f.x, f.y0 = f.y, f.vx = {0}, f.vy = {0}, f.fx = {0}, f.fy = {0};
     f.angle = {std::acos(-1.0) / 4}, f.radius = {std::sqrt(2.0)}, f.material = {0}, f.id = {0};
@@ -111,6 +111,42 @@ class TestRender : public QObject {
     render_image(img, f, camera64(), plain(), Overlay{});
     QCOMPARE(img.pixel(32, 32), material_colour(0));
     QCOMPARE(img.pixel(32 + 12, 32), material_colour(0));  // towards the corner: inside
+    QCOMPARE(img.pixel(32 + 9, 32 - 9), kBackground);       // off the middle of a side: outside
+  }
+
+  void a_simulated_polygon_is_drawn_with_the_engines_outline() {
+    // A diamond (a square turned 45 degrees, corners 1.4 m from its centre at (0.5, 0)), given by
+    // world vertices with a collinear extra vertex the engine drops; the frame's outline is the
+    // engine's, so the drawn corners are the scene's corners.
+    dem::Scene s;
+    dem::Material m;
+    m.name = "rock", m.density = 2650, m.kn = 1e6;
+    s.add_material(m);
+    s.settings.gravity = {0, 0};
+    dem::BlockSpec b;
+    b.kind = dem::BlockKind::Polygon;
+    b.vertices = {{1.9, 0}, {0.5, 1.4}, {-0.2, 0.7}, {-0.9, 0}, {0.5, -1.4}};
+    b.position = {0.5, 0}, b.radius = 1.4;
+    s.add_block(b);
+    dem::Simulation sim(s);
+    FrameStats st;
+    st.shapes = polygon_shapes(sim);
+    const FramePtr f = capture_frame(sim, st);
+    QVERIFY(f->shapes);
+    const auto& outline = (*f->shapes)[0];
+    QCOMPARE(static_cast<int>(outline.size()), 4);  // the collinear vertex is gone
+    for (const dem::Vec2& v : outline) {  // every drawn corner is one of the scene's corners
+      const dem::Vec2 w{f->x[0] + v.x * std::cos(f->angle[0]) - v.y * std::sin(f->angle[0]),
+                        f->y[0] + v.x * std::sin(f->angle[0]) + v.y * std::cos(f->angle[0])};
+      double best = 1e9;
+      for (const dem::Vec2& c : b.vertices) best = std::min(best, dem::norm(w - c));
+      QVERIFY(best < 1e-12);
+    }
+    QImage img(64, 64, QImage::Format_RGB32);
+    Camera c = camera64();
+    c.cx = 0.5;
+    render_image(img, *f, c, plain(), Overlay{});
+    QCOMPARE(img.pixel(32 + 12, 32), material_colour(0));  // towards the +x corner: inside
     QCOMPARE(img.pixel(32 + 9, 32 - 9), kBackground);       // off the middle of a side: outside
   }
 

@@ -1,17 +1,20 @@
 // Disc-wall contacts: one contact per (disc, smooth wall group). Among the group's candidate
 // pieces the closest one carries the contact, so a disc rolling across a smooth joint keeps one
 // contact and its tangential spring (a scalar along the local tangent, hence carried over
-// rotated), and never feels the joint twice. At sharp joints the shared vertex belongs to one
-// piece only (skip_start / skip_end), so a disc on a box's outer corner gets one contact.
+// rotated), and never feels the joint twice. On a spline wall discs touch the curve itself (the
+// LWall pieces are its search primitives), so a bed has no kinks for them. At sharp joints the
+// shared vertex belongs to one piece only (skip_start / skip_end), so a disc on a box's outer
+// corner gets one contact.
 #pragma once
 #include <cmath>
 
 #include "contact/contact_lists.hpp"
+#include "contact/disc_disc.hpp"
 #include "contact/linear_cundall.hpp"
 #include "contact/pair_params.hpp"
-#include "contact/disc_disc.hpp"
 #include "geometry/closest_point.hpp"
 #include "model/blocks.hpp"
+#include "model/piece_distance.hpp"
 #include "model/wall_pieces.hpp"
 
 namespace dem {
@@ -22,9 +25,11 @@ inline bool closest_in_group(const WallPieces& W, int lo, int hi, Vec2 c, Vec2& 
   double best = INFINITY;
   for (int k = lo; k <= hi; ++k) {
     const WallPiece& p = W.pieces[k];
-    const ClosestPoint cp = p.kind == PieceKind::Segment
-                                ? closest_on_segment(c, p.a, p.b)
-                                : closest_on_arc(c, p.center, p.radius, p.a0, p.sweep);
+    if (p.spline >= 0) {  // the curve lies within `pad` of its piece: skip the Newton solve
+      const double lower = std::sqrt(norm2(c - closest_on_segment(c, p.a, p.b).point)) - p.pad;
+      if (lower > 0.0 && lower * lower > best) continue;
+    }
+    const ClosestPoint cp = closest_on_piece(W.splines, p, c);
     if ((cp.feature == 1 && p.skip_start) || (cp.feature == 2 && p.skip_end)) continue;
     const double d2 = norm2(c - cp.point);
     if (d2 < best) best = d2, q = cp.point, piece = k;
@@ -68,7 +73,8 @@ void disc_wall_range(const BlockArrays& B, WallContacts& C, const WallPieces& W,
     const double vn = dot(dv, n);
     // Contact point velocity of the disc: v + w x (-d n) = v - w d t.
     const double vt = dv.x * -n.y + dv.y * n.x - B.spin[b] * d;
-    LinearCundallOut f = linear_cundall<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
+    LinearCundallOut f =
+        linear_cundall<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
     const bool touching = f.fn > 0.0 || delta > 0.0;
     if (!touching) f.fn = 0.0, f.ft = 0.0;
     diss += contact_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt, kFriction);

@@ -7,8 +7,8 @@
 
 namespace dem {
 
-CubicSpline1D::CubicSpline1D(std::vector<double> s, std::vector<double> f, bool clamped,
-                             double d0, double dn)
+CubicSpline1D::CubicSpline1D(std::vector<double> s, std::vector<double> f, bool clamped, double d0,
+                             double dn)
     : s_(std::move(s)), f_(std::move(f)), m_(s_.size(), 0.0) {
   const int n = static_cast<int>(s_.size());
   if (n < 2 || f_.size() != s_.size()) throw std::invalid_argument("spline needs two points");
@@ -65,6 +65,15 @@ double CubicSpline1D::d2(double s) const {
   return A * m_[i] + B * m_[i + 1];
 }
 
+void CubicSpline1D::eval(int i, double s, double& f, double& f1, double& f2) const {
+  const double h = s_[i + 1] - s_[i], A = (s_[i + 1] - s) / h, B = (s - s_[i]) / h;
+  f = A * f_[i] + B * f_[i + 1] +
+      ((A * A * A - A) * m_[i] + (B * B * B - B) * m_[i + 1]) * h * h / 6.0;
+  f1 = (f_[i + 1] - f_[i]) / h - (3 * A * A - 1) / 6.0 * h * m_[i] +
+       (3 * B * B - 1) / 6.0 * h * m_[i + 1];
+  f2 = A * m_[i] + B * m_[i + 1];
+}
+
 namespace {
 bool strictly_increasing_x(const std::vector<Vec2>& p) {
   for (size_t i = 1; i < p.size(); ++i)
@@ -85,16 +94,26 @@ std::vector<double> coord(const std::vector<Vec2>& p, bool want_x) {
 }  // namespace
 
 CubicSpline2D::CubicSpline2D(const std::vector<Vec2>& p, bool clamped, double a0, double a1)
-    : by_x_(strictly_increasing_x(p) &&
-            (!clamped || (std::cos(a0) > 1e-9 && std::cos(a1) > 1e-9))),
+    : by_x_(strictly_increasing_x(p) && (!clamped || (std::cos(a0) > 1e-9 && std::cos(a1) > 1e-9))),
       x_(params(p, by_x_), coord(p, true), clamped, by_x_ ? 1.0 : std::cos(a0),
          by_x_ ? 1.0 : std::cos(a1)),
       y_(params(p, by_x_), coord(p, false), clamped, by_x_ ? std::tan(a0) : std::sin(a0),
          by_x_ ? std::tan(a1) : std::sin(a1)) {}
 
-Vec2 CubicSpline2D::point(double s) const { return {x_.value(s), y_.value(s)}; }
-Vec2 CubicSpline2D::d1(double s) const { return {x_.d1(s), y_.d1(s)}; }
-Vec2 CubicSpline2D::d2(double s) const { return {x_.d2(s), y_.d2(s)}; }
+Vec2 CubicSpline2D::point(double s) const {
+  return {x_.value(s), y_.value(s)};
+}
+Vec2 CubicSpline2D::d1(double s) const {
+  return {x_.d1(s), y_.d1(s)};
+}
+Vec2 CubicSpline2D::d2(double s) const {
+  return {x_.d2(s), y_.d2(s)};
+}
+void CubicSpline2D::eval(double s, Vec2& p, Vec2& d1, Vec2& d2) const {
+  const int i = x_.interval(s);  // both coordinates share the knots
+  x_.eval(i, s, p.x, d1.x, d2.x);
+  y_.eval(i, s, p.y, d1.y, d2.y);
+}
 double CubicSpline2D::curvature(double s) const {
   const Vec2 a = d1(s), b = d2(s);
   const double sp = norm(a);
@@ -108,12 +127,13 @@ SplineCut cut_spline(const CubicSpline2D& sp, double max_turn, double min_piece)
   const int per = std::max(16, (4000 + intervals - 1) / intervals);
   const int samples = per * intervals;
   std::vector<Vec2> pts(samples + 1);
-  std::vector<double> ang(samples + 1);
+  std::vector<double> ang(samples + 1), par(samples + 1);
   for (int k = 0; k <= samples; ++k) {
     const int iv = std::min(k / per, intervals - 1);
     const double s = k == samples ? knots.back()
                                   : knots[iv] + (knots[iv + 1] - knots[iv]) * (k - iv * per) / per;
     pts[k] = sp.point(s);
+    par[k] = s;
     const Vec2 t = sp.d1(s);
     ang[k] = std::atan2(t.y, t.x);
   }
@@ -133,7 +153,8 @@ SplineCut cut_spline(const CubicSpline2D& sp, double max_turn, double min_piece)
       lo = hi = ang[k];
     }
   }
-  if (cuts.size() > 1 && norm(pts[samples] - pts[cuts.back()]) < min_piece) cuts.pop_back();  // merge a short last piece
+  if (cuts.size() > 1 && norm(pts[samples] - pts[cuts.back()]) < min_piece)
+    cuts.pop_back();  // merge a short last piece
   cuts.push_back(samples);
   // Pieces, their deviation from the curve and their turning.
   SplineCut cut;
@@ -149,9 +170,28 @@ SplineCut cut_spline(const CubicSpline2D& sp, double max_turn, double min_piece)
     }
     cut.max_turn = std::max(cut.max_turn, phi - plo);
     cut.points.push_back(A);
+    cut.params.push_back(par[a]);
   }
   cut.points.push_back(pts[samples]);
+  cut.params.push_back(par[samples]);
   return cut;
+}
+
+double closest_parameter(const CubicSpline2D& sp, Vec2 p, double lo, double hi, double guess) {
+  double s = std::clamp(guess, lo, hi);
+  for (int it = 0; it < 8; ++it) {
+    Vec2 q, t, a;
+    sp.eval(s, q, t, a);
+    const Vec2 d = q - p;
+    const double g = dot(d, t), h = dot(t, t) + dot(d, a);
+    if (!(h > 0.0)) break;  // not a minimum here: keep the clamped guess
+    const double next = std::clamp(s - g / h, lo, hi);
+    // Quadratic convergence: once a step is below 1e-9 of the range, the next error is ~1e-18.
+    const bool done = std::abs(next - s) <= 1e-9 * (hi - lo);
+    s = next;
+    if (done) break;
+  }
+  return s;
 }
 
 }  // namespace dem

@@ -9,6 +9,8 @@
 // scene is bit-identical across machines and C libraries.
 #include "model/generate.hpp"
 
+#include "model/piece_distance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -60,7 +62,8 @@ class Packer {
       add(c);
     }
     if (!scene.walls.empty()) {
-      const WallPieces wp = compile_walls(scene.walls, h_, r_min);
+      WallPieces wp = compile_walls(scene.walls, h_, r_min);
+      splines_ = std::move(wp.splines);
       for (const WallPiece& p : wp.pieces) {
         const Box b = p.bounds();
         if (b.hi.x < near.lo.x || b.lo.x > near.hi.x || b.hi.y < near.lo.y || b.lo.y > near.hi.y)
@@ -121,9 +124,7 @@ class Packer {
       for (int ix = cx(p.x - r); ix <= cx(p.x + r); ++ix)
         for (int e = phead_[cell(ix, iy)]; e >= 0; e = pentry_[e].next) {
           const WallPiece& w = pieces_[pentry_[e].piece];
-          const ClosestPoint q = w.kind == PieceKind::Segment
-                                     ? closest_on_segment(p, w.a, w.b)
-                                     : closest_on_arc(p, w.center, w.radius, w.a0, w.sweep);
+          const ClosestPoint q = closest_on_piece(splines_, w, p);
           if (norm2(p - q.point) < r * r) return false;
         }
     return true;
@@ -189,6 +190,7 @@ class Packer {
   std::vector<Circle> discs_;
   std::vector<int> head_, next_, big_;
   std::vector<WallPiece> pieces_;
+  std::vector<CubicSpline2D> splines_;  // the curves of spline pieces
   std::vector<int> phead_;
   std::vector<Entry> pentry_;
 };

@@ -4,13 +4,22 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/closest_point.hpp"
 #include "geometry/spline.hpp"
 
 namespace dem {
 
 Box WallPiece::bounds() const {
-  if (kind == PieceKind::Segment)
-    return {{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
+  if (kind == PieceKind::Segment) {
+    Box box{{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
+    if (spline >= 0) {  // and the stretch of curve that discs touch
+      box.lo.x = std::min(box.lo.x, curve_box.lo.x + shift.x);
+      box.lo.y = std::min(box.lo.y, curve_box.lo.y + shift.y);
+      box.hi.x = std::max(box.hi.x, curve_box.hi.x + shift.x);
+      box.hi.y = std::max(box.hi.y, curve_box.hi.y + shift.y);
+    }
+    return box;
+  }
   // Sub-arcs are short (<= 90 degrees): the box of the end points and the extreme points
   // of the circle that the sweep passes through.
   Box box{a, a};
@@ -28,6 +37,29 @@ Box WallPiece::bounds() const {
 }
 
 namespace {
+
+// A spline piece's stretch of curve [u0, u1]: its bounding box and its largest distance from the
+// straight piece (`pad`), from 17 samples, widened by a bound on the bulge between samples.
+void set_curve_bounds(WallPiece& p, const CubicSpline2D& sp) {
+  constexpr int kSamples = 16;
+  Box box{sp.point(p.u0), sp.point(p.u0)};
+  double dev = 0.0, bulge = 0.0;
+  Vec2 prev = box.lo;
+  for (int k = 0; k <= kSamples; ++k) {
+    const double u = p.u0 + (p.u1 - p.u0) * k / kSamples;
+    const Vec2 q = sp.point(u);
+    box.lo.x = std::min(box.lo.x, q.x), box.lo.y = std::min(box.lo.y, q.y);
+    box.hi.x = std::max(box.hi.x, q.x), box.hi.y = std::max(box.hi.y, q.y);
+    dev = std::max(dev, norm(q - closest_on_segment(q, p.a, p.b).point));
+    const double h = norm(q - prev);  // sagitta of the stretch between samples: h^2 kappa / 8
+    bulge = std::max(bulge, h * h * std::abs(sp.curvature(u)) / 8.0);
+    prev = q;
+  }
+  const double safety = 2.0 * bulge + 1e-9 * (1.0 + norm(p.b - p.a));
+  box.lo.x -= safety, box.lo.y -= safety, box.hi.x += safety, box.hi.y += safety;
+  p.curve_box = box;
+  p.pad = dev + safety;
+}
 
 // Appends the line a->b cut into pieces no longer than max_piece.
 void add_segment_pieces(WallPieces& wp, Vec2 a, Vec2 b, int wall, double max_piece) {
@@ -47,7 +79,9 @@ void add_segment_pieces(WallPieces& wp, Vec2 a, Vec2 b, int wall, double max_pie
 }
 
 // Angle between the directions of two segments (radians, 0..pi).
-double turn_angle(Vec2 d0, Vec2 d1) { return std::abs(std::atan2(cross(d0, d1), dot(d0, d1))); }
+double turn_angle(Vec2 d0, Vec2 d1) {
+  return std::abs(std::atan2(cross(d0, d1), dot(d0, d1)));
+}
 
 // Groups the pieces [first, end) of one polyline by smooth joints and marks end ownership.
 void group_polyline(WallPieces& wp, size_t first, size_t end, bool closed, double smooth_rad) {
@@ -71,7 +105,9 @@ void group_polyline(WallPieces& wp, size_t first, size_t end, bool closed, doubl
   }
 }
 
-Vec2 unit(Vec2 d) { return d / norm(d); }
+Vec2 unit(Vec2 d) {
+  return d / norm(d);
+}
 
 // Links the pieces [first, end) of one polyline as neighbours and records its corners: the
 // free ends and the joints between the user's (or the spline's) segments; `seg_first` holds the
@@ -126,6 +162,7 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
     wp.wall_remove_at.push_back(s.remove_at);
     const size_t first = wp.pieces.size();
     std::vector<Vec2> line;
+    std::vector<double> params;  // spline walls: the curve's parameter at each vertex of `line`
     double deviation = 0.0;
     switch (s.kind) {
       case WallKind::Segment:
@@ -138,6 +175,8 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
           SplineCut cut = cut_spline(sp, s.max_curvature, min_piece);
           deviation = cut.max_deviation;
           line = std::move(cut.points);
+          params = std::move(cut.params);
+          wp.splines.push_back(std::move(sp));
         } else {
           line = s.points;
         }
@@ -147,9 +186,26 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
         for (size_t i = 1; i < line.size(); ++i) {
           seg_first.push_back(static_cast<int>(wp.pieces.size()));
           add_segment_pieces(wp, line[i - 1], line[i], wid, max_piece);
+          if (params.empty()) continue;
+          for (size_t k = seg_first.back(); k < wp.pieces.size(); ++k) {
+            WallPiece& p = wp.pieces[k];
+            p.spline = static_cast<std::int32_t>(wp.splines.size()) - 1;
+            p.u0 = params[i - 1] + (params[i] - params[i - 1]) * p.t0;
+            p.u1 = params[i - 1] + (params[i] - params[i - 1]) * p.t1;
+            set_curve_bounds(p, wp.splines.back());
+          }
         }
         group_polyline(wp, first, wp.pieces.size(), closed, smooth);
         link_polyline(wp, first, wp.pieces.size(), seg_first, closed, wid);
+        if (!params.empty()) {  // output draws the curve discs touch, 8 samples per piece
+          std::vector<Vec2> curve;
+          for (size_t i = 0; i + 1 < params.size(); ++i)
+            for (int k = 0; k < 8; ++k)
+              curve.push_back(
+                  wp.splines.back().point(params[i] + (params[i + 1] - params[i]) * k / 8));
+          curve.push_back(line.back());
+          line = std::move(curve);
+        }
         break;
       }
       case WallKind::Arc: {
@@ -182,7 +238,8 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
         if (sweep >= 2 * kPi) {  // a full circle: no ends
           wp.pieces[last].next = static_cast<int>(first), wp.pieces[first].prev = last;
         } else {
-          const Vec2 t0{-std::sin(a0), std::cos(a0)}, t1{-std::sin(a0 + sweep), std::cos(a0 + sweep)};
+          const Vec2 t0{-std::sin(a0), std::cos(a0)},
+              t1{-std::sin(a0 + sweep), std::cos(a0 + sweep)};
           wp.corners.push_back({wp.pieces[first].a, t0, t0, true, wid, group});
           wp.pieces[first].corner_a = static_cast<int>(wp.corners.size()) - 1;
           wp.corners.push_back({wp.pieces[last].b, t1, t1, true, wid, group});
@@ -210,6 +267,7 @@ void translate_wall(WallPieces& wp, int w, Vec2 d) {
     p.la += d;
     p.lb += d;
     p.center += d;
+    p.shift += d;
   }
   for (Vec2& q : wp.wall_lines[w]) q += d;
   for (WallCorner& c : wp.corners)

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "geometry/spline.hpp"
 #include "geometry/vec2.hpp"
 #include "model/scene.hpp"
 
@@ -19,13 +20,13 @@ enum class PieceKind : std::uint8_t { Segment = 0, Arc = 1 };
 
 struct WallPiece {
   PieceKind kind = PieceKind::Segment;
-  Vec2 a, b;                // segment end points (m)
-  Vec2 center;              // arc centre (m)
-  double radius = 0.0;      // arc radius (m)
-  double a0 = 0.0;          // arc start angle (rad)
-  double sweep = 0.0;       // arc sweep (rad, > 0)
-  std::int32_t wall = 0;    // wall id
-  std::int32_t group = 0;   // smooth group id (one contact per block and group)
+  Vec2 a, b;               // segment end points (m)
+  Vec2 center;             // arc centre (m)
+  double radius = 0.0;     // arc radius (m)
+  double a0 = 0.0;         // arc start angle (rad)
+  double sweep = 0.0;      // arc sweep (rad, > 0)
+  std::int32_t wall = 0;   // wall id
+  std::int32_t group = 0;  // smooth group id (one contact per block and group)
   // End ownership at a sharp joint: an end shared with a neighbour piece in another group is
   // owned by exactly one of them, so a block at the vertex gets one contact, not two.
   bool skip_start = false;
@@ -35,6 +36,16 @@ struct WallPiece {
   // is cut (which depends on the search cell) changes no result.
   Vec2 la, lb;
   double t0 = 0.0, t1 = 1.0;
+  // Spline pieces: the curve (WallPieces::splines[spline]) over parameters [u0, u1] is what discs
+  // touch (the straight piece is the search primitive and the polygons' wall), so the bed is
+  // smooth for discs: no kink, no force spike at a joint. `shift`: how far the wall has moved;
+  // `curve_box`: the stretch's bounding box (before the shift), part of bounds(); `pad`: the
+  // stretch's largest distance from the straight piece (a bound for quick rejections).
+  std::int32_t spline = -1;
+  double u0 = 0.0, u1 = 0.0;
+  Vec2 shift;
+  Box curve_box;
+  double pad = 0.0;
   std::int32_t prev = -1, next = -1;          // neighbour pieces of the same wall (-1: free end)
   std::int32_t corner_a = -1, corner_b = -1;  // corner at a / b owned by this piece's group, or -1
   Box bounds() const;
@@ -59,14 +70,15 @@ struct WallGroup {
 struct WallPieces {
   std::vector<WallPiece> pieces;
   std::vector<WallGroup> groups;
-  std::vector<std::uint16_t> wall_material;  // by wall id
-  std::vector<Vec2> wall_velocity;           // by wall id, m/s
-  std::vector<std::uint8_t> wall_alive;      // by wall id
-  std::vector<double> wall_remove_at;        // by wall id, s
-  std::vector<std::vector<Vec2>> wall_lines; // by wall id: the drawn polyline (for output)
-  std::vector<WallCorner> corners;           // real vertices (polygon contacts use them)
-  std::vector<double> wall_deviation;        // by wall id, m: splines' largest distance from the
-                                             //   curve to its pieces (0 for other walls)
+  std::vector<std::uint16_t> wall_material;   // by wall id
+  std::vector<Vec2> wall_velocity;            // by wall id, m/s
+  std::vector<std::uint8_t> wall_alive;       // by wall id
+  std::vector<double> wall_remove_at;         // by wall id, s
+  std::vector<std::vector<Vec2>> wall_lines;  // by wall id: the drawn polyline (for output)
+  std::vector<WallCorner> corners;            // real vertices (polygon contacts use them)
+  std::vector<CubicSpline2D> splines;         // the curves of spline walls (WallPiece::spline)
+  std::vector<double> wall_deviation;         // by wall id, m: splines' largest distance from the
+                                              //   curve to its pieces (0 for other walls)
 };
 
 // Compiles walls; pieces are cut no longer than `max_piece` (m). Smooth joints: < `smooth_deg`.

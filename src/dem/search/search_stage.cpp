@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "geometry/closest_point.hpp"
+#include "model/piece_distance.hpp"
 #include "world.hpp"
 
 namespace dem {
@@ -17,10 +18,9 @@ void run_search(World& w) {
   w.search->find(in, w.candidates);
   // Dead walls take no part: drop their pieces from the candidates.
   auto& wp = w.candidates.wall_pairs;
-  wp.erase(std::remove_if(wp.begin(), wp.end(),
-                          [&](std::uint64_t k) {
-                            return !w.s.wall_alive[w.walls.pieces[key_lo(k)].wall];
-                          }),
+  wp.erase(std::remove_if(
+               wp.begin(), wp.end(),
+               [&](std::uint64_t k) { return !w.s.wall_alive[w.walls.pieces[key_lo(k)].wall]; }),
            wp.end());
   // Pairs that involve a polygon go to their own lists (a disc-only scene skips this).
   if (w.polygons) split_candidates(w.candidates, B.kind, w.poly_candidates);
@@ -32,8 +32,8 @@ void run_search(World& w) {
   if (w.polygons) {
     w.s.energy.dissipated +=
         merge_poly_pairs(w.s.poly_pairs, w.poly_candidates.block_pairs, B, w.s.shapes, w.table);
-    w.s.energy.dissipated += merge_poly_walls(w.s.poly_walls, w.poly_candidates.wall_pairs, w.walls, B,
-                                              w.s.shapes, w.table);
+    w.s.energy.dissipated += merge_poly_walls(w.s.poly_walls, w.poly_candidates.wall_pairs, w.walls,
+                                              B, w.s.shapes, w.table);
     w.poly_incidence.build(w.s.poly_pairs, w.s.poly_walls, B.size());
   }
   w.travel = 0.0;
@@ -76,7 +76,8 @@ void add_polygon_stiffness(const World& w, std::vector<double>& s) {
   for (std::size_t k = 0; k < C.size();) {
     std::size_t e = k;
     int active = 0;
-    while (e < C.size() && C.block[e] == C.block[k] && C.group[e] == C.group[k]) active += C.active[e++];
+    while (e < C.size() && C.block[e] == C.block[k] && C.group[e] == C.group[k])
+      active += C.active[e++];
     const int b = C.block[k];
     // Only a group within the bounding circle (not any candidate: the count must not depend on
     // the search margin, or neither would the time step).
@@ -84,15 +85,15 @@ void add_polygon_stiffness(const World& w, std::vector<double>& s) {
     for (int p = C.lo[k]; p <= C.hi[k] && !near; ++p) {
       const WallPiece& q = w.walls.pieces[p];
       const Vec2 c{B.x[b], B.y[b]};
-      const ClosestPoint cp = q.kind == PieceKind::Segment ? closest_on_segment(c, q.a, q.b)
-                                                           : closest_on_arc(c, q.center, q.radius, q.a0, q.sweep);
+      const ClosestPoint cp = closest_on_piece(w.walls.splines, q, c);
       near = norm2(c - cp.point) < B.radius[b] * B.radius[b];
     }
     if (!near) {
       k = e;
       continue;
     }
-    const PairParams& pp = w.table(B.material[b], w.walls.wall_material[w.walls.groups[C.group[k]].wall]);
+    const PairParams& pp =
+        w.table(B.material[b], w.walls.wall_material[w.walls.groups[C.group[k]].wall]);
     s[b] += std::max(2, active) * (pp.kn + (w.friction ? pp.kt : 0.0)) * mob(b);
     k = e;
   }
@@ -116,8 +117,8 @@ double contact_critical_dt(const World& w) {
   }
   for (std::size_t k = 0; k < w.s.wall_contacts.size(); ++k) {
     const int b = w.s.wall_contacts.block[k];
-    const PairParams& pp =
-        w.table(B.material[b], w.walls.wall_material[w.walls.groups[w.s.wall_contacts.group[k]].wall]);
+    const PairParams& pp = w.table(
+        B.material[b], w.walls.wall_material[w.walls.groups[w.s.wall_contacts.group[k]].wall]);
     // a candidate within the margin: count it (conservative)
     s[b] += pp.kn * B.inv_mass[b] + (w.friction ? pp.kt * (B.inv_mass[b] + rot(b)) : 0.0);
   }
