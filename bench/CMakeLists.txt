@@ -7,5 +7,5 @@ if(SAND_GUI)
   add_executable(accuracy_cost accuracy_cost.cpp accuracy/measure_contact.cpp accuracy/measure_column.cpp
                                accuracy/measure_spline.cpp accuracy/measure_damping.cpp accuracy/plot.cpp)
   target_include_directories(accuracy_cost PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(accuracy_cost PRIVATE sand_dem sand_plot Qt6::Gui)
+  target_link_libraries(accuracy_cost PRIVATE sand_dem sand_plot Qt6::Widgets)
 endif()

@@ -4,7 +4,7 @@
 // OUT/accuracy-cost.md with tables and PNG charts. With --table FILE it also writes the study's
 // numbers as the C++ table the engine's cost estimate reads (src/dem/probe/accuracy_table.inc).
 // Usage: accuracy_cost [--out DIR] [--table FILE] [--seeds N]      (about 5-10 minutes)
-#include <QGuiApplication>
+#include <QApplication>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -66,31 +66,33 @@ int main(int argc, char** argv) {
   }
   if (seeds < 2) seeds = 2;
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  QGuiApplication app(argc, argv);
+  QApplication app(argc, argv);  // Qt Charts are widgets
   Progress progress;
   std::string md;
   auto line = [&](const std::string& s = {}) { md += s + "\n"; };
 
   // 1. Time step.
-  std::vector<acc::ImpactResult> imp;
+  std::vector<acc::ImpactResult> imp, elastic;
   std::vector<acc::InclineResult> inc;
   for (double s : kSafety) {
     imp.push_back(acc::impact(s));
+    elastic.push_back(acc::impact(s, 1.0));
     inc.push_back(acc::incline(s));
   }
   progress.say("impact and incline sweeps done");
   // Run-out: every seed at the reference step and at each swept step.
   std::vector<double> ref(seeds);
-  std::vector<std::vector<double>> ro(kSafety.size(), std::vector<double>(seeds));
+  std::vector<std::vector<double>> ro(kSafety.size(), std::vector<double>(seeds)), p95(ro);
+  std::vector<double> ref95(seeds);
   std::vector<double> ro_seconds(kSafety.size(), 0.0), ro_steps(kSafety.size(), 0.0);
   double ref_seconds = 0.0;
   int column_blocks = 0;
   for (int k = 0; k < seeds; ++k) {
     const acc::RunoutResult r = acc::runout(100 + k, kReferenceSafety);
-    ref[k] = r.runout, ref_seconds += r.seconds / seeds, column_blocks = r.blocks;
+    ref[k] = r.runout, ref95[k] = r.p95, ref_seconds += r.seconds / seeds, column_blocks = r.blocks;
     for (std::size_t i = 0; i < kSafety.size(); ++i) {
       const acc::RunoutResult q = acc::runout(100 + k, kSafety[i]);
-      ro[i][k] = q.runout;
+      ro[i][k] = q.runout, p95[i][k] = q.p95;
       ro_seconds[i] += q.seconds / seeds, ro_steps[i] = static_cast<double>(q.steps);
     }
     progress.say("run-out seed " + std::to_string(k + 1) + " of " + std::to_string(seeds) + " done");
@@ -107,13 +109,17 @@ int main(int argc, char** argv) {
     return std::sqrt(s / (v.size() - 1));
   };
   const double ref_mean = mean(ref), ref_spread = spread(ref);
+  const double ref95_mean = mean(ref95), ref95_spread = spread(ref95);
   std::vector<double> ro_bias(kSafety.size()), ro_dev(kSafety.size()), ro_spread(kSafety.size());
+  std::vector<double> p95_bias(kSafety.size()), p95_spread(kSafety.size());
   for (std::size_t i = 0; i < kSafety.size(); ++i) {
     std::vector<double> d(seeds);
     for (int k = 0; k < seeds; ++k) d[k] = std::abs(ro[i][k] - ref[k]) / ref[k];
     ro_bias[i] = std::abs(mean(ro[i]) - ref_mean) / ref_mean;
     ro_dev[i] = mean(d);
     ro_spread[i] = spread(ro[i]) / ref_mean;
+    p95_bias[i] = std::abs(mean(p95[i]) - ref95_mean) / ref95_mean;
+    p95_spread[i] = spread(p95[i]) / ref95_mean;
   }
 
   // 2. Search margin and method.
@@ -157,34 +163,45 @@ int main(int argc, char** argv) {
   line();
   line("The step is `dt = dt_safety x critical step` (SCENE-API.md). The smooth single-contact "
        "cases are compared with analytic solutions: a binary impact of two equal discs "
-       "(e = 0.5; restitution, and contact duration from first touch to the instant the "
-       "normal force kn d + cn d' reaches zero, both interpolated between steps) and a disc "
-       "rolling down a 20 degree incline (a = 2/3 g sin 20, least-squares fit of the velocity). "
+       "(e = 0.5: restitution, and contact duration from first touch to the instant the "
+       "normal force kn d + cn d' reaches zero, both interpolated between steps, against the "
+       "exact clamped spring-dashpot; e = 1: the elastic rebound), and a disc "
+       "rolling down a 20 degree incline (least-squares fit of the velocity) against "
+       "a = 2/3 g sin 20 and against the same with the contact's compliance (lever r - delta, "
+       "delta the static overlap: a = g sin / (1 + r^2 / (2 (r - delta)^2))). "
        "The contact law resolves onset and release inside the step (linear_cundall.hpp). "
        "omega*dt is that of the impact pair (omega = sqrt(kn/m_eff)); the critical step is "
        "set by the stiffest mode of a dense packing, so omega*dt of one pair is below 2 x dt_safety.");
   line();
-  line("| dt_safety | omega*dt | steps per impact | restitution error | duration error | incline accel. error | wall time, impact (s) | time vs 0.2 |");
-  line("|---|---|---|---|---|---|---|---|");
+  line("| dt_safety | omega*dt | steps per impact | restitution error (e = 0.5) | elastic rebound error (e = 1) | duration error | incline vs 2/3 g sin | incline vs compliant lever | wall time, impact + incline (s) | time vs 0.2 |");
+  line("|---|---|---|---|---|---|---|---|---|---|");
   for (std::size_t i = 0; i < kSafety.size(); ++i)
     line("| " + fmt("%.2f", kSafety[i]) + " | " + fmt("%.4f", imp[i].omega_dt) + " | " +
          fmt("%.0f", imp[i].steps_per_contact) + " | " + sci(imp[i].restitution_err) + " | " +
-         sci(imp[i].duration_err) + " | " + sci(inc[i].accel_err) + " | " +
+         sci(elastic[i].restitution_err) + " | " + sci(imp[i].duration_err) + " | " + sci(inc[i].accel_err) +
+         " | " + sci(inc[i].accel_err_lever) + " | " +
          fmt("%.4f", imp[i].seconds + inc[i].seconds) + " | " +
          fmt("%.1fx", (imp[i].seconds + inc[i].seconds) / (imp[base].seconds + inc[base].seconds)) + " |");
-  std::vector<double> xs(kSafety), e_rest, e_dur, e_inc;
-  for (std::size_t i = 0; i < kSafety.size(); ++i)
+  std::vector<double> xs(kSafety), e_rest, e_el, e_dur, e_inc, e_lev;
+  for (std::size_t i = 0; i < kSafety.size(); ++i) {
     e_rest.push_back(imp[i].restitution_err), e_dur.push_back(imp[i].duration_err), e_inc.push_back(inc[i].accel_err);
-  const double p_rest = order(xs, e_rest), p_dur = order(xs, e_dur), p_inc = order(xs, e_inc);
+    e_el.push_back(elastic[i].restitution_err), e_lev.push_back(inc[i].accel_err_lever);
+  }
+  const double p_rest = order(xs, e_rest), p_dur = order(xs, e_dur), p_el = order(xs, e_el);
+  const double p_lev = order(xs, e_lev);
   line();
   line("Measured convergence order (least-squares slope of log error against log dt over the "
-       "points above 1e-12): restitution **" + fmt("%.2f", p_rest) + "**, contact duration **" +
-       fmt("%.2f", p_dur) + "**, incline acceleration **" + fmt("%.2f", p_inc) +
-       "** (NaN: fewer than three points above round-off).");
+       "points above 1e-12): restitution with a dashpot **" + fmt("%.2f", p_rest) + "**, contact duration **" +
+       fmt("%.2f", p_dur) + "**, elastic rebound **" + fmt("%.2f", p_el) + "**, incline acceleration "
+       "against the compliant-lever solution **" + fmt("%.2f", p_lev) +
+       "** (NaN: fewer than three points above round-off). The incline error against "
+       "2/3 g sin theta does not depend on the step: it is the contact's compliance "
+       "(about delta/r), a property of the model and its stiffness, not of the integration.");
   line();
   for (std::size_t i = 0; i < kSafety.size(); ++i)
     line("- `dt_safety = " + fmt("%.2f", kSafety[i]) + "`: restitution within " + sci(imp[i].restitution_err) +
-         ", duration within " + sci(imp[i].duration_err) + " — costs " + fmt("%.1f", 0.2 / kSafety[i]) +
+ ", duration within " + sci(imp[i].duration_err) + ", elastic rebound within " +
+         sci(elastic[i].restitution_err) + " — costs " + fmt("%.1f", 0.2 / kSafety[i]) +
          "x the steps of the default (measured " +
          fmt("%.1fx", (imp[i].seconds + inc[i].seconds) / (imp[base].seconds + inc[base].seconds)) + " the time).");
   line();
@@ -192,22 +209,25 @@ int main(int argc, char** argv) {
   line();
   line("### Run-out of a small column collapse");
   line();
-  line("A column of " + std::to_string(column_blocks) + " discs (r 4-6 mm, 0.06 x 0.12 m, dense random packing, " +
-       std::to_string(seeds) + " seeds) collapses for 0.6 s onto a rough floor; the run-out is the "
-       "front of the main mass (the largest group of blocks joined by contacts). Reference: the "
+  line("A column of " + std::to_string(column_blocks) + " discs (r 4-6 mm, 0.07 x 0.14 m, dense random packing, " +
+       std::to_string(seeds) + " seeds) collapses for 1 s onto a rough floor; the run-out is the "
+       "front of the main mass (the largest group of blocks closer than 0.2 r_min to each other), "
+       "and the 95th percentile of x + r. Reference: the "
        "same seed at `dt_safety = " + fmt("%.2f", kReferenceSafety) + "` (mean run-out " +
-       fmt("%.4f", ref_mean) + " m, seed-to-seed spread " + fmt("%.4f", ref_spread) + " m, " +
+       fmt("%.4f", ref_mean) + " m, seed-to-seed spread " + fmt("%.4f", ref_spread) + " m; 95th percentile " +
+       fmt("%.4f", ref95_mean) + " m, spread " + fmt("%.4f", ref95_spread) + " m; " +
        fmt("%.2f", ref_seconds) + " s per run). A granular collapse is chaotic: individual "
        "trajectories diverge for any change of step, so the per-seed difference does not "
        "vanish with dt; what a user needs is whether the *mean* run-out moves by more than "
        "the seed-to-seed spread.");
   line();
-  line("| dt_safety | mean run-out (m) | bias of the mean vs reference | mean per-seed difference | spread (std/mean) | wall time per run (s) | per simulated s (s) | time vs 0.2 |");
-  line("|---|---|---|---|---|---|---|---|");
+  line("| dt_safety | mean run-out (m) | bias of the mean vs reference | mean per-seed difference | spread (std/mean) | 95th pct: bias | 95th pct: spread | wall time per run (s) | time vs 0.2 |");
+  line("|---|---|---|---|---|---|---|---|---|");
   for (std::size_t i = 0; i < kSafety.size(); ++i)
     line("| " + fmt("%.2f", kSafety[i]) + " | " + fmt("%.4f", mean(ro[i])) + " | " + fmt("%.2f %%", 100 * ro_bias[i]) +
          " | " + fmt("%.2f %%", 100 * ro_dev[i]) + " | " + fmt("%.2f %%", 100 * ro_spread[i]) + " | " +
-         fmt("%.2f", ro_seconds[i]) + " | " + fmt("%.2f", ro_seconds[i] / 0.6) + " | " +
+         fmt("%.2f %%", 100 * p95_bias[i]) + " | " + fmt("%.2f %%", 100 * p95_spread[i]) + " | " +
+         fmt("%.2f", ro_seconds[i]) + " | " +
          fmt("%.1fx", ro_seconds[i] / ro_seconds[base]) + " |");
   line();
   line("![run-out against dt_safety](accuracy-cost-runout.png)");
@@ -240,7 +260,11 @@ int main(int argc, char** argv) {
        fmt("%.3f", auto_margin.seconds) + " | 1.00x | `" + hex(auto_margin.hash) + "` | reference |");
   line();
   line(all_same ? "Every margin gives the bit-identical state: the margin is a pure cost knob "
-                  "(no accuracy is at stake), so take the fastest."
+                  "(no accuracy is at stake), so take the fastest. (The first run of this study "
+                  "found that it was not so: walls are cut into pieces no longer than a search "
+                  "cell, the cell grows with the margin, and the disc-wall closest point was "
+                  "computed on the piece, so its last bits depended on the cut. It is now "
+                  "computed on the whole wall line, `closest_on_line_part`.)"
                 : "**Some margins changed the result** (see the table): this is a bug to report.");
   line();
   line("| search method | wall time (s) | time vs nbs | state hash | same result |");
@@ -305,13 +329,15 @@ int main(int argc, char** argv) {
   const std::string pre = out + "/accuracy-cost-";
   bool ok = true;
   ok &= acc::save_chart_png(pre + "dt.png", {"Error against the time step (analytic references)", "dt_safety", "relative error"},
-                            {{"restitution", xs, e_rest}, {"contact duration", xs, e_dur}, {"incline acceleration", xs, e_inc}});
+                            {{"restitution (e = 0.5)", xs, e_rest}, {"contact duration", xs, e_dur}, {"elastic rebound (e = 1)", xs, e_el},
+                             {"incline vs 2/3 g sin", xs, e_inc}, {"incline vs compliant lever", xs, e_lev}});
   {
     std::vector<double> ts;
     for (std::size_t i = 0; i < kSafety.size(); ++i) ts.push_back(ro_seconds[i]);
     ok &= acc::save_chart_png(pre + "runout.png",
                               {"Column run-out against wall time (points: dt_safety 0.02 ... 0.5)", "wall time per run (s)", "relative run-out"},
-                              {{"bias of the mean", ts, ro_bias}, {"mean per-seed difference", ts, ro_dev}, {"seed-to-seed spread", ts, ro_spread}});
+                              {{"bias of the mean", ts, ro_bias}, {"mean per-seed difference", ts, ro_dev}, {"seed-to-seed spread", ts, ro_spread},
+                               {"95th percentile: bias", ts, p95_bias}});
   }
   {
     std::vector<double> ms(kMargin), t, s;
@@ -346,10 +372,12 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::fprintf(t, "// Generated by bench/accuracy_cost --table on %s (docs/accuracy-cost.md); do not edit.\n", date);
-    std::fprintf(t, "// dt_safety, restitution, duration, incline acceleration, run-out bias, run-out spread.\n");
+    std::fprintf(t, "// dt_safety, restitution (e = 0.5), elastic rebound, contact duration, incline (compliant\n"
+                    "// lever), run-out bias of the mean, run-out seed-to-seed spread (all relative).\n");
     std::fprintf(t, "constexpr StepRow kStepStudy[] = {\n");
     for (std::size_t i = 0; i < kSafety.size(); ++i)
-      std::fprintf(t, "    {%.3g, %.3e, %.3e, %.3e, %.3e, %.3e},\n", kSafety[i], e_rest[i], e_dur[i], e_inc[i], ro_bias[i], ro_spread[i]);
+      std::fprintf(t, "    {%.3g, %.3e, %.3e, %.3e, %.3e, %.3e, %.3e},\n", kSafety[i], e_rest[i], e_el[i], e_dur[i], e_lev[i],
+                   ro_bias[i], ro_spread[i]);
     std::fprintf(t, "};\n// max_curvature, deviation / bed length, travel-time error.\n");
     std::fprintf(t, "constexpr CurvatureRow kCurvatureStudy[] = {\n");
     for (std::size_t i = 0; i < kCurvature.size(); ++i)

@@ -9,7 +9,8 @@
 
 namespace acc {
 
-// Binary head-on impact of two equal discs (e = 0.5, no gravity, no friction), dt_safety given.
+// Binary head-on impact of two equal discs (restitution e, no gravity, no friction), dt_safety
+// given.
 // Touch and release instants are interpolated between steps (release: kn d + cn d' = 0), so the
 // measured duration is not quantised to the step.
 struct ImpactResult {
@@ -20,21 +21,26 @@ struct ImpactResult {
   double seconds = 0.0;         // wall time of the run
   std::uint64_t steps = 0;
 };
-ImpactResult impact(double dt_safety);
+ImpactResult impact(double dt_safety, double e = 0.5);
 
 // A disc rolling without slip down a 20 degree incline (mu = 0.5): acceleration (least-squares
-// fit of the velocity along the slope over 0.05..0.45 s) against a = 2/3 g sin(theta).
+// fit of the velocity along the slope over 0.05..0.45 s) against a = 2/3 g sin(theta), and
+// against the same with the contact's compliance: the lever is r - delta (delta the static
+// overlap m g cos(theta) / kn), so a = g sin(theta) / (1 + r^2 / (2 (r - delta)^2)).
 struct InclineResult {
-  double accel_err = 0.0;  // relative
+  double accel_err = 0.0;        // relative, against 2/3 g sin(theta)
+  double accel_err_lever = 0.0;  // relative, against the compliant-lever solution
   double seconds = 0.0;
   std::uint64_t steps = 0;
 };
 InclineResult incline(double dt_safety);
 
-// A small column collapse (dense random packing by seed, aspect ratio 2, ~150 discs) run for
-// 0.8 s: the front of the main mass (largest group of blocks joined by contacts).
+// A small column collapse (dense random packing by seed, aspect ratio 2, ~100 discs) run for
+// 1 s: the front of the main mass (the largest group of blocks closer than 0.2 r_min to each
+// other, so that flickering contacts do not split it), and the 95th percentile of x + r.
 struct RunoutResult {
-  double runout = 0.0;  // m
+  double runout = 0.0;  // m, main mass
+  double p95 = 0.0;     // m
   double seconds = 0.0;
   std::uint64_t steps = 0;
   int blocks = 0;

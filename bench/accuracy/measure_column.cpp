@@ -1,6 +1,7 @@
 // Column collapse cases of the study: run-out against a fine-step run (time step knob), and the
 // search margin and search method (wall time, with the state hash as proof of equal results).
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -35,40 +36,54 @@ dem::Scene column_scene(std::uint64_t seed, double width, double height, double 
 }
 
 namespace {
-// Front of the main mass: the largest group of blocks joined by block-block contacts.
+// Front of the main mass: the largest group of blocks closer than 0.2 r_min to each other.
 double main_mass_front(const dem::Simulation& sim) {
   const dem::BlockArrays& B = sim.blocks();
-  std::vector<int> parent(B.size());
+  const int n = static_cast<int>(B.size());
+  std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  for (const dem::ContactInfo& c : sim.contacts()) {
-    if (c.wall) continue;
-    const int a = find(sim.index_of(c.a)), b = find(sim.index_of(c.b));
-    if (a != b) parent[a] = b;
-  }
-  std::vector<int> size(B.size(), 0);
-  for (std::size_t k = 0; k < B.size(); ++k) ++size[find(static_cast<int>(k))];
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double reach = B.radius[i] + B.radius[j] + 0.2 * 0.004;
+      const double dx = B.x[i] - B.x[j], dy = B.y[i] - B.y[j];
+      if (dx * dx + dy * dy < reach * reach) {
+        const int a = find(i), b = find(j);
+        if (a != b) parent[a] = b;
+      }
+    }
+  std::vector<int> size(n, 0);
+  for (int k = 0; k < n; ++k) ++size[find(k)];
   const int root = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
   double front = 0.0;
-  for (std::size_t k = 0; k < B.size(); ++k)
-    if (find(static_cast<int>(k)) == root) front = std::max(front, B.x[k] + B.radius[k]);
+  for (int k = 0; k < n; ++k)
+    if (find(k) == root) front = std::max(front, B.x[k] + B.radius[k]);
   return front;
+}
+
+double percentile_front(const dem::Simulation& sim, double q) {
+  const dem::BlockArrays& B = sim.blocks();
+  std::vector<double> xs;
+  for (std::size_t k = 0; k < B.size(); ++k) xs.push_back(B.x[k] + B.radius[k]);
+  std::sort(xs.begin(), xs.end());
+  return xs[static_cast<std::size_t>(q * (xs.size() - 1))];
 }
 }  // namespace
 
 RunoutResult runout(std::uint64_t seed, double dt_safety) {
-  dem::Simulation sim(column_scene(seed, 0.06, 0.12, dt_safety), dem::SimulationOptions{1, 200});
+  dem::Simulation sim(column_scene(seed, 0.07, 0.14, dt_safety), dem::SimulationOptions{1, 200});
   RunoutResult out;
   out.blocks = static_cast<int>(sim.blocks().size());
   const double t0 = wall_seconds();
-  const auto n = static_cast<std::uint64_t>(std::ceil(0.6 / sim.dt()));
+  const auto n = static_cast<std::uint64_t>(std::ceil(1.0 / sim.dt()));
   sim.run(n);
   out.seconds = wall_seconds() - t0;
   out.steps = sim.steps();
   out.runout = main_mass_front(sim);
+  out.p95 = percentile_front(sim, 0.95);
   return out;
 }
 

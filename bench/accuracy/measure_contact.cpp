@@ -34,8 +34,8 @@ int disc(dem::Scene& s, dem::Vec2 p, double r, dem::Vec2 v = {}, double spin = 0
 }
 }  // namespace
 
-ImpactResult impact(double dt_safety) {
-  const double e = 0.5, kn = 1e6, rho = 2000, r = 0.01, v0 = 0.5;
+ImpactResult impact(double dt_safety, double e) {
+  const double kn = 1e6, rho = 2000, r = 0.01, v0 = 0.5;
   dem::Scene s;
   s.settings.gravity = {0, 0};
   s.settings.dt_safety = dt_safety;
@@ -114,6 +114,9 @@ InclineResult incline(double dt_safety) {
   const double slope = (n * stv - st * sv) / (n * stt - st * st);
   const double exact = 2.0 / 3.0 * g * std::sin(th);
   out.accel_err = std::abs(slope - exact) / exact;
+  const double lever = r - settle;
+  const double exact_lever = g * std::sin(th) / (1.0 + r * r / (2.0 * lever * lever));
+  out.accel_err_lever = std::abs(slope - exact_lever) / exact_lever;
   return out;
 }
 

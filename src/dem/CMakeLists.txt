@@ -17,6 +17,7 @@ add_library(sand_dem STATIC
   effects/wall_motion.cpp
   integrate/leapfrog.cpp
   probe/energy.cpp
+  probe/cost_estimate.cpp
   io/checkpoint.cpp
   io/vtk_writer.cpp
   io/run_output.cpp

@@ -23,7 +23,7 @@ inline bool closest_in_group(const WallPieces& W, int lo, int hi, Vec2 c, Vec2& 
   for (int k = lo; k <= hi; ++k) {
     const WallPiece& p = W.pieces[k];
     const ClosestPoint cp = p.kind == PieceKind::Segment
-                                ? closest_on_segment(c, p.a, p.b)
+                                ? closest_on_line_part(c, p.la, p.lb, p.t0, p.t1, p.a, p.b)
                                 : closest_on_arc(c, p.center, p.radius, p.a0, p.sweep);
     if ((cp.feature == 1 && p.skip_start) || (cp.feature == 2 && p.skip_end)) continue;
     const double d2 = norm2(c - cp.point);

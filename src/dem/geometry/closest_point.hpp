@@ -22,6 +22,21 @@ inline ClosestPoint closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
   return {a + ab * t, t, 0};
 }
 
+// The part [t0, t1] of the straight line a -> b whose ends are pa, pb (a piece cut from a longer
+// wall line). The interior point is computed on the whole line, so that how the line was cut
+// (which depends on the search cell, hence on the margin) changes no bit of the result; t is
+// along a -> b.
+inline ClosestPoint closest_on_line_part(Vec2 p, Vec2 a, Vec2 b, double t0, double t1, Vec2 pa,
+                                         Vec2 pb) {
+  const Vec2 ab = b - a;
+  const double len2 = norm2(ab);
+  if (len2 <= 0.0) return {pa, t0, 1};
+  const double t = dot(p - a, ab) / len2;
+  if (t <= t0) return {pa, t0, 1};
+  if (t >= t1) return {pb, t1, 2};
+  return {a + ab * t, t, 0};
+}
+
 // Arc: centre c, radius R, counter-clockwise from angle a0 over sweep (radians, > 0).
 inline ClosestPoint closest_on_arc(Vec2 p, Vec2 c, double R, double a0, double sweep) {
   const Vec2 d = p - c;
