@@ -14,11 +14,11 @@ namespace acc {
 // Touch and release instants are interpolated between steps (release: kn d + cn d' = 0), so the
 // measured duration is not quantised to the step.
 struct ImpactResult {
-  double omega_dt = 0.0;        // omega0 * dt of the pair
-  double restitution_err = 0.0; // |e_measured - e| / e
-  double duration_err = 0.0;    // |T_measured - T_exact| / T_exact
+  double omega_dt = 0.0;         // omega0 * dt of the pair
+  double restitution_err = 0.0;  // |e_measured - e| / e
+  double duration_err = 0.0;     // |T_measured - T_exact| / T_exact
   double steps_per_contact = 0.0;
-  double seconds = 0.0;         // wall time of the run
+  double seconds = 0.0;  // wall time of the run
   std::uint64_t steps = 0;
 };
 ImpactResult impact(double dt_safety, double e = 0.5);

@@ -116,9 +116,11 @@ SplineResult spline_bed(double max_curvature) {
   while (sim.time() < 10.0) {
     sim.step();
     const double x = B.x[0];
-    if (t_start < 0 && x >= kXStart) t_start = t_prev + (sim.time() - t_prev) * (kXStart - x_prev) / (x - x_prev);
+    if (t_start < 0 && x >= kXStart)
+      t_start = t_prev + (sim.time() - t_prev) * (kXStart - x_prev) / (x - x_prev);
     if (x >= kXEnd) {
-      out.travel = t_prev + (sim.time() - t_prev) * (kXEnd - x_prev) / (x - x_prev) - std::max(t_start, 0.0);
+      out.travel =
+          t_prev + (sim.time() - t_prev) * (kXEnd - x_prev) / (x - x_prev) - std::max(t_start, 0.0);
       break;
     }
     x_prev = x, t_prev = sim.time();

@@ -20,7 +20,8 @@ QAbstractAxis* make_axis(bool log, const std::string& label, double lo, double h
     a->setBase(10.0);
     a->setLabelFormat(QStringLiteral("%.0e"));
     a->setMinorTickCount(-1);
-    a->setRange(std::pow(10.0, std::floor(std::log10(lo))), std::pow(10.0, std::ceil(std::log10(hi))));
+    a->setRange(std::pow(10.0, std::floor(std::log10(lo))),
+                std::pow(10.0, std::ceil(std::log10(hi))));
     a->setTitleText(QString::fromStdString(label));
     return a;
   }
@@ -33,7 +34,8 @@ QAbstractAxis* make_axis(bool log, const std::string& label, double lo, double h
 }
 }  // namespace
 
-bool save_chart_png(const std::string& path, const ChartSpec& spec, const std::vector<Series>& series) {
+bool save_chart_png(const std::string& path, const ChartSpec& spec,
+                    const std::vector<Series>& series) {
   QChart chart;
   chart.setTitle(QString::fromStdString(spec.title));
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;

@@ -13,6 +13,7 @@ add_library(sand_gui_core STATIC
   picking.cpp
   scene_view.cpp
   info_panel.cpp
+  cost_text.cpp
   display_panel.cpp
   view_export.cpp
   main_window.cpp

@@ -48,6 +48,7 @@ FramePtr capture_frame(const dem::Simulation& sim, const FrameStats& st) {
   f->critical_dt = sim.critical_dt(), f->current_critical_dt = sim.current_critical_dt();
   f->energy = sim.energy();
   f->profile = sim.profile();
+  f->cost = dem::cost_table(sim);
   f->max_overlap_ratio = sim.max_overlap_ratio();
   for (const dem::Material& m : sim.scene().materials) f->material_names.push_back(m.name);
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/vec2.hpp"
+#include "probe/cost_estimate.hpp"
 #include "probe/energy.hpp"
 #include "simulation.hpp"
 
@@ -48,6 +49,7 @@ struct Frame {
   double max_overlap_ratio = 0.0;
   dem::Energy energy;
   std::vector<dem::StageProfile> profile;
+  dem::CostTable cost;             // expected cost and error per accuracy knob (the study)
 
   // Blocks, by index (ids in `id`).
   std::vector<double> x, y, angle, radius, vx, vy, x0, y0, fx, fy;

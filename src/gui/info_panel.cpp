@@ -8,6 +8,8 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "cost_text.hpp"
+
 namespace sand::gui {
 
 namespace {
@@ -35,6 +37,13 @@ InfoPanel::InfoPanel(QWidget* parent) : QWidget(parent) {
   auto* cost = new QGroupBox(tr("Cost of a step"), this);
   cost_ = new QVBoxLayout(cost);
   top->addWidget(cost);
+  auto* acc = new QGroupBox(tr("Accuracy and cost (expected)"), this);
+  auto* acc_layout = new QVBoxLayout(acc);
+  accuracy_ = new QLabel(QStringLiteral("-"));
+  accuracy_->setTextFormat(Qt::RichText);
+  accuracy_->setWordWrap(true);
+  acc_layout->addWidget(accuracy_);
+  top->addWidget(acc);
   auto* track = new QGroupBox(tr("Tracked block (click one)"), this);
   auto* tf = new QFormLayout(track);
   track_id_ = new QLabel(QStringLiteral("-")), track_pos_ = new QLabel(QStringLiteral("-")),
@@ -105,6 +114,9 @@ void InfoPanel::showFrame(const Frame& f, int tracked) {
     bar->setToolTip(tr("%1 ms per step").arg(per_step, 0, 'g', 3));
   }
 
+  accuracy_->setText(cost_html(f.cost));
+  accuracy_text_ = cost_plain(f.cost);
+
   const int k = tracked >= 0 ? f.index_of(tracked) : -1;
   if (k < 0) {
     track_id_->setText(tracked >= 0 ? tr("%1 (gone)").arg(tracked) : QStringLiteral("-"));
@@ -125,6 +137,7 @@ QString InfoPanel::text() const {
     if (l && v) out += l->text() + QStringLiteral(": ") + v->text() + QLatin1Char('\n');
   }
   for (const auto& [name, bar] : bars_) out += bar->text() + QLatin1Char('\n');
+  out += accuracy_text_;
   out += QStringLiteral("tracked: %1 %2 %3\n").arg(track_id_->text(), track_pos_->text(), track_vel_->text());
   return out;
 }

@@ -31,6 +31,8 @@ class InfoPanel : public QWidget {
   QLabel *track_id_, *track_pos_, *track_vel_;
   std::map<QString, QProgressBar*> bars_;
   QVBoxLayout* cost_;
+  QLabel* accuracy_;  // expected cost and error per accuracy knob (read-only)
+  QString accuracy_text_;
   QFormLayout* form_;
   double potential0_ = 0.0, total0_ = 0.0;
   std::uint64_t scene_ = ~0ull;

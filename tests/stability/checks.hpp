@@ -15,6 +15,8 @@ inline bool all_finite(const dem::Simulation& sim) {
   return true;
 }
 
-inline double mechanical(const dem::Energy& e) { return e.kinetic + e.potential + e.strain; }
+inline double mechanical(const dem::Energy& e) {
+  return e.kinetic + e.potential + e.strain;
+}
 
 }  // namespace test

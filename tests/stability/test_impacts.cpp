@@ -6,7 +6,6 @@
 // whenever the fastest block has used half its margin. With softer contacts the disc passes by
 // the model's own physics; the overlap ratio (the warning of sand-run) then says so.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "../helpers.hpp"
@@ -113,7 +112,8 @@ TEST_CASE("a 50 m/s disc against polyline joints: no tunnelling, one push", "[st
     test::polyline(s, {{-0.5, 0.5}, {0, 0}, {0.5, 0.5}});
     // Beyond either arm: below the lines y = |x| by more than the disc's radius would allow.
     const double r0 = 0.01;
-    const Shot r = shoot(s, {0, r0 * std::sqrt(2.0)}, down, [&](Vec2 p) { return p.y <= std::abs(p.x); });
+    const Shot r =
+        shoot(s, {0, r0 * std::sqrt(2.0)}, down, [&](Vec2 p) { return p.y <= std::abs(p.x); });
     CHECK_FALSE(r.crossed);
     CHECK(r.peak_overlap < 0.05);
     CHECK(r.most_contacts == 2);  // one per arm; together they push straight back
@@ -122,7 +122,8 @@ TEST_CASE("a 50 m/s disc against polyline joints: no tunnelling, one push", "[st
   }
 }
 
-TEST_CASE("with contacts too soft for 50 m/s the disc passes, and the overlap says so", "[stability]") {
+TEST_CASE("with contacts too soft for 50 m/s the disc passes, and the overlap says so",
+          "[stability]") {
   const double kn = 1e6;  // peak overlap would be 4.4 radii
   REQUIRE(expected_overlap(kn) > 1.0);
   Scene s = stiff_scene(kn, 1.0);
@@ -160,7 +161,8 @@ TEST_CASE("polygons meeting vertex on vertex: no NaN, no force jump", "[stabilit
       peak = std::max(peak, f);
       f_prev = f;
     }
-    INFO("offset " << offset << ": peak force " << peak << " N, largest change in one step " << worst_jump);
+    INFO("offset " << offset << ": peak force " << peak << " N, largest change in one step "
+                   << worst_jump);
     REQUIRE(touched);
     // No jump: the force changes in small steps relative to its peak (a collision takes
     // dozens of steps at this dt; a jump would be a share of the peak in one step).

@@ -2,7 +2,6 @@
 // and an elastic box of bouncing discs. The [long] variants run 1e6 steps (ctest label long);
 // the others the same scenes for fewer steps (label stability).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "../helpers.hpp"
@@ -76,7 +75,8 @@ void elastic_box(std::uint64_t steps) {
   };
   for (int i = 0; i < 12; ++i)
     for (int j = 0; j < 10; ++j)
-      test::disc(s, 0.01 + i * 0.016, 0.01 + j * 0.016, 0.004 + 0.002 * u(), {u() - 0.5, u() - 0.5});
+      test::disc(s, 0.01 + i * 0.016, 0.01 + j * 0.016, 0.004 + 0.002 * u(),
+                 {u() - 0.5, u() - 0.5});
   Simulation sim(s);
   const double e0 = test::mechanical(sim.energy());
   double worst = 0.0;
@@ -103,7 +103,15 @@ void elastic_box(std::uint64_t steps) {
 
 }  // namespace
 
-TEST_CASE("a column of 200 stacked discs stays at rest (1e5 steps)", "[stability]") { stacked_column(100000); }
-TEST_CASE("a column of 200 stacked discs stays at rest (1e6 steps)", "[long]") { stacked_column(1000000); }
-TEST_CASE("an elastic box keeps its energy within 0.1 % (1e5 steps)", "[stability]") { elastic_box(100000); }
-TEST_CASE("an elastic box keeps its energy within 0.1 % (1e6 steps)", "[long]") { elastic_box(1000000); }
+TEST_CASE("a column of 200 stacked discs stays at rest (1e5 steps)", "[stability]") {
+  stacked_column(100000);
+}
+TEST_CASE("a column of 200 stacked discs stays at rest (1e6 steps)", "[long]") {
+  stacked_column(1000000);
+}
+TEST_CASE("an elastic box keeps its energy within 0.1 % (1e5 steps)", "[stability]") {
+  elastic_box(100000);
+}
+TEST_CASE("an elastic box keeps its energy within 0.1 % (1e6 steps)", "[long]") {
+  elastic_box(1000000);
+}

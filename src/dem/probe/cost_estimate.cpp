@@ -47,12 +47,16 @@ double search_factor(SearchMethod m) {
 
 void fill_step_errors(CostEstimate& c, double safety) {
   auto x = [](const StepRow& r) { return r.dt_safety; };
-  c.restitution_error = interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.restitution; });
+  c.restitution_error =
+      interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.restitution; });
   c.elastic_error = interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.elastic; });
-  c.duration_error = interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.duration; });
+  c.duration_error =
+      interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.duration; });
   c.incline_error = interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.incline; });
-  c.runout_bias = interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.runout_bias; });
-  c.runout_spread = interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.runout_spread; });
+  c.runout_bias =
+      interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.runout_bias; });
+  c.runout_spread =
+      interpolate(kStepStudy, safety, x, [](const StepRow& r) { return r.runout_spread; });
 }
 
 void fill_splines(CostEstimate& c, const Simulation& sim, double max_curvature) {
@@ -65,8 +69,9 @@ void fill_splines(CostEstimate& c, const Simulation& sim, double max_curvature) 
     c.spline_pieces += static_cast<int>(cut.points.size()) - 1;
     c.spline_deviation = std::max(c.spline_deviation, cut.max_deviation);
   }
-  c.travel_error = interpolate(kCurvatureStudy, max_curvature, [](const CurvatureRow& r) { return r.max_curvature; },
-                               [](const CurvatureRow& r) { return r.travel; });
+  c.travel_error = interpolate(
+      kCurvatureStudy, max_curvature, [](const CurvatureRow& r) { return r.max_curvature; },
+      [](const CurvatureRow& r) { return r.travel; });
 }
 
 double measured_step_seconds(const Simulation& sim) {
@@ -77,7 +82,9 @@ double measured_step_seconds(const Simulation& sim) {
   return calls > 0 ? s / static_cast<double>(calls) : -1.0;
 }
 
-double current_safety(const Simulation& sim) { return sim.dt() / sim.critical_dt(); }
+double current_safety(const Simulation& sim) {
+  return sim.dt() / sim.critical_dt();
+}
 
 }  // namespace
 
@@ -90,7 +97,8 @@ CostEstimate estimate_cost(const Simulation& sim, CostKnob knob, double value) {
   c.steps_per_sim_second = 1.0 / c.dt;
   c.step_seconds = measured_step_seconds(sim);
   if (knob == CostKnob::Search && c.step_seconds > 0.0)
-    c.step_seconds *= search_factor(static_cast<SearchMethod>(static_cast<int>(value))) / search_factor(st.search);
+    c.step_seconds *= search_factor(static_cast<SearchMethod>(static_cast<int>(value))) /
+                      search_factor(st.search);
   if (c.step_seconds > 0.0) c.seconds_per_sim_second = c.step_seconds * c.steps_per_sim_second;
   fill_step_errors(c, safety);
   if (knob == CostKnob::MaxCurvature) fill_splines(c, sim, value);
@@ -100,9 +108,11 @@ CostEstimate estimate_cost(const Simulation& sim, CostKnob knob, double value) {
 CostTable cost_table(const Simulation& sim) {
   CostTable t;
   t.current = estimate_cost(sim, CostKnob::DtSafety, current_safety(sim));
-  for (double s : {0.05, 0.1, 0.2, 0.5}) t.dt_options.push_back(estimate_cost(sim, CostKnob::DtSafety, s));
+  for (double s : {0.05, 0.1, 0.2, 0.5})
+    t.dt_options.push_back(estimate_cost(sim, CostKnob::DtSafety, s));
   for (SearchMethod m : {SearchMethod::Nbs, SearchMethod::Grid, SearchMethod::AllPairs})
-    t.search_options.push_back(estimate_cost(sim, CostKnob::Search, static_cast<double>(static_cast<int>(m))));
+    t.search_options.push_back(
+        estimate_cost(sim, CostKnob::Search, static_cast<double>(static_cast<int>(m))));
   const bool splines = std::any_of(sim.scene().walls.begin(), sim.scene().walls.end(),
                                    [](const WallSpec& w) { return w.kind == WallKind::Spline; });
   if (splines) {
@@ -110,8 +120,10 @@ CostTable cost_table(const Simulation& sim) {
     for (const WallSpec& w : sim.scene().walls)
       if (w.kind == WallKind::Spline) now = w.max_curvature;
     std::vector<double> ks = {0.05, 0.1, 0.25, 0.5};
-    if (std::find(ks.begin(), ks.end(), now) == ks.end()) ks.push_back(now), std::sort(ks.begin(), ks.end());
-    for (double k : ks) t.curvature_options.push_back(estimate_cost(sim, CostKnob::MaxCurvature, k));
+    if (std::find(ks.begin(), ks.end(), now) == ks.end())
+      ks.push_back(now), std::sort(ks.begin(), ks.end());
+    for (double k : ks)
+      t.curvature_options.push_back(estimate_cost(sim, CostKnob::MaxCurvature, k));
   }
   return t;
 }

@@ -22,11 +22,11 @@ enum class CostKnob : std::uint8_t { DtSafety, MaxCurvature, Search };
 
 struct CostEstimate {
   CostKnob knob = CostKnob::DtSafety;
-  double value = 0.0;                  // dt_safety, max_curvature, or the SearchMethod as a number
-  double dt = 0.0;                     // s, the step this setting gives
-  double steps_per_sim_second = 0.0;   // 1 / dt
-  double step_seconds = -1.0;          // s of wall time per step, measured on this run (< 0: none yet)
-  double seconds_per_sim_second = -1.0;// wall time per simulated second (< 0: not measured yet)
+  double value = 0.0;                 // dt_safety, max_curvature, or the SearchMethod as a number
+  double dt = 0.0;                    // s, the step this setting gives
+  double steps_per_sim_second = 0.0;  // 1 / dt
+  double step_seconds = -1.0;  // s of wall time per step, measured on this run (< 0: none yet)
+  double seconds_per_sim_second = -1.0;  // wall time per simulated second (< 0: not measured yet)
   // Expected relative errors at this dt_safety (from the study's reference cases).
   double restitution_error = 0.0;  // binary impact, e = 0.5
   double elastic_error = 0.0;      // elastic rebound, e = 1
@@ -45,8 +45,8 @@ CostEstimate estimate_cost(const Simulation& sim, CostKnob knob, double value);
 
 // The scene's current settings and the alternatives a user would weigh.
 struct CostTable {
-  CostEstimate current;                  // dt_safety as run now
-  std::vector<CostEstimate> dt_options;  // dt_safety 0.05, 0.1, 0.2, 0.5
+  CostEstimate current;                         // dt_safety as run now
+  std::vector<CostEstimate> dt_options;         // dt_safety 0.05, 0.1, 0.2, 0.5
   std::vector<CostEstimate> search_options;     // nbs, grid, all_pairs
   std::vector<CostEstimate> curvature_options;  // 0.05, 0.1, 0.25, 0.5 and the scene's own
                                                 //   value; only when it has spline walls
