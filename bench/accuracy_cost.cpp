@@ -118,6 +118,9 @@ int main(int argc, char** argv) {
   const double ref95_mean = mean(ref95), ref95_spread = spread(ref95);
   std::vector<double> ro_bias(kSafety.size()), ro_dev(kSafety.size()), ro_spread(kSafety.size());
   std::vector<double> p95_bias(kSafety.size()), p95_spread(kSafety.size());
+  // The bias in units of its standard error (two independent means of `seeds` draws each):
+  // below about 2, the step did not move the mean run-out by more than the seeds' scatter.
+  std::vector<double> ro_z(kSafety.size()), p95_z(kSafety.size());
   for (std::size_t i = 0; i < kSafety.size(); ++i) {
     std::vector<double> d(seeds);
     for (int k = 0; k < seeds; ++k) d[k] = std::abs(ro[i][k] - ref[k]) / ref[k];
@@ -126,6 +129,11 @@ int main(int argc, char** argv) {
     ro_spread[i] = spread(ro[i]) / ref_mean;
     p95_bias[i] = std::abs(mean(p95[i]) - ref95_mean) / ref95_mean;
     p95_spread[i] = spread(p95[i]) / ref95_mean;
+    const double n = seeds, s_ro = spread(ro[i]), s_95 = spread(p95[i]);
+    ro_z[i] =
+        std::abs(mean(ro[i]) - ref_mean) / std::sqrt((s_ro * s_ro + ref_spread * ref_spread) / n);
+    p95_z[i] = std::abs(mean(p95[i]) - ref95_mean) /
+               std::sqrt((s_95 * s_95 + ref95_spread * ref95_spread) / n);
   }
 
   // 2. Search margin and method.
@@ -215,9 +223,13 @@ int main(int argc, char** argv) {
       "**, incline acceleration "
       "against the compliant-lever solution **" +
       fmt("%.2f", p_lev) +
-      "** (NaN: fewer than three points above round-off). The incline error against "
-      "2/3 g sin theta does not depend on the step: it is the contact's compliance "
-      "(about delta/r), a property of the model and its stiffness, not of the integration.");
+      "** (NaN: fewer than three points above round-off; near 0: the error does not come from "
+      "the step). The incline error against 2/3 g sin theta does not depend on the step: it is "
+      "the contact's compliance (about delta/r), a property of the model and its stiffness, not "
+      "of the integration; the remaining 2e-5 against the compliant-lever solution does not "
+      "depend on the step either (the tangential spring's compliance and the fit window). The "
+      "elastic rebound converges fast (the window-averaged law); with a dashpot the restitution "
+      "and the duration are first order in dt.");
   line();
   for (std::size_t i = 0; i < kSafety.size(); ++i)
     line("- `dt_safety = " + fmt("%.2f", kSafety[i]) + "`: restitution within " +
@@ -247,16 +259,32 @@ int main(int argc, char** argv) {
        "the seed-to-seed spread.");
   line();
   line(
-      "| dt_safety | mean run-out (m) | bias of the mean vs reference | mean per-seed difference | "
-      "spread (std/mean) | 95th pct: bias | 95th pct: spread | wall time per run (s) | time vs 0.2 "
-      "|");
-  line("|---|---|---|---|---|---|---|---|---|");
+      "| dt_safety | mean run-out (m) | bias of the mean vs reference | bias / its std. error | "
+      "mean per-seed difference | spread (std/mean) | 95th pct: bias | 95th pct: bias / std. error "
+      "| "
+      "95th pct: spread | wall time per run (s) | time vs 0.2 |");
+  line("|---|---|---|---|---|---|---|---|---|---|---|");
   for (std::size_t i = 0; i < kSafety.size(); ++i)
     line("| " + fmt("%.2f", kSafety[i]) + " | " + fmt("%.4f", mean(ro[i])) + " | " +
-         fmt("%.2f %%", 100 * ro_bias[i]) + " | " + fmt("%.2f %%", 100 * ro_dev[i]) + " | " +
-         fmt("%.2f %%", 100 * ro_spread[i]) + " | " + fmt("%.2f %%", 100 * p95_bias[i]) + " | " +
+         fmt("%.2f %%", 100 * ro_bias[i]) + " | " + fmt("%.1f", ro_z[i]) + " | " +
+         fmt("%.2f %%", 100 * ro_dev[i]) + " | " + fmt("%.2f %%", 100 * ro_spread[i]) + " | " +
+         fmt("%.2f %%", 100 * p95_bias[i]) + " | " + fmt("%.1f", p95_z[i]) + " | " +
          fmt("%.2f %%", 100 * p95_spread[i]) + " | " + fmt("%.2f", ro_seconds[i]) + " | " +
          fmt("%.1fx", ro_seconds[i] / ro_seconds[base]) + " |");
+  line();
+  line("Reading: a bias below about 2 standard errors is within what " + std::to_string(seeds) +
+       " seeds can resolve: at that dt_safety the step does not move the mean run-out by more "
+       "than the scatter between packings, and the cheaper step is the better buy. The main-mass "
+       "front is a noisier statistic than the 95th percentile (a few discs joining or leaving "
+       "the main group move it by centimetres).");
+  line();
+  for (std::size_t i = 0; i < kSafety.size(); ++i)
+    line("- `dt_safety = " + fmt("%.2f", kSafety[i]) + "`: mean run-out within " +
+         fmt("%.1f %%", 100 * ro_bias[i]) + " (main mass; " + fmt("%.1f", ro_z[i]) +
+         " standard errors) and " + fmt("%.1f %%", 100 * p95_bias[i]) + " (95th percentile; " +
+         fmt("%.1f", p95_z[i]) + ") of the fine-step run — costs " + fmt("%.2f", ro_seconds[i]) +
+         " s per simulated second of this " + std::to_string(column_blocks) + "-disc scene (" +
+         fmt("%.1fx", ro_seconds[i] / ro_seconds[base]) + " the default).");
   line();
   line("![run-out against dt_safety](accuracy-cost-runout.png)");
   line();
@@ -306,6 +334,12 @@ int main(int argc, char** argv) {
     line("| " + methods[i].first + " | " + fmt("%.3f", sr[i].seconds) + " | " +
          fmt("%.2fx", sr[i].seconds / sr[0].seconds) + " | `" + hex(sr[i].hash) + "` | " +
          (sr[i].hash == sr[0].hash ? "yes" : "**no**") + " |");
+  line();
+  for (std::size_t i = 0; i < kMargin.size(); ++i)
+    line("- margin " + fmt("%.2f", kMargin[i]) +
+         " r_min: " + (mr[i].hash == auto_margin.hash ? "the same result" : "a different result") +
+         ", " + std::to_string(mr[i].searches) + " searches — costs " +
+         fmt("%.2fx", mr[i].seconds / auto_margin.seconds) + " the time of the automatic margin.");
   line();
   line("![wall time against margin](accuracy-cost-margin.png)");
   line();
@@ -365,6 +399,15 @@ int main(int argc, char** argv) {
     line("| " + dr[i].label + " | " + fmt("%g", damps[i].second) + " | " + sci(dr[i].fall_err) +
          " | " + (dr[i].settled ? "yes" : "no (cap)") + " | " + std::to_string(dr[i].settle_steps) +
          " | " + fmt("%.2f", dr[i].settle_seconds) + " | " + sci(dr[i].floor_err) + " |");
+  line();
+  for (std::size_t i = 0; i < dr.size(); ++i)
+    line("- " + dr[i].label + " " + fmt("%g", damps[i].second) + ": " +
+         (dr[i].settled ? "settles in " + std::to_string(dr[i].settle_steps) + " steps (" +
+                              fmt("%.2f", dr[i].settle_seconds) + " s, " +
+                              fmt("%.1fx", dr[i].settle_seconds / dr[0].settle_seconds) +
+                              " the time of no damping)"
+                        : std::string("does not settle within 2 s simulated")) +
+         " — at the price of a " + fmt("%.1f %%", 100 * dr[i].fall_err) + " error in a free fall.");
   line();
   line("![damping: cost against error](accuracy-cost-damping.png)");
 
