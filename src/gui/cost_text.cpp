@@ -59,16 +59,29 @@ Rows rows(const dem::CostTable& t) {
 }  // namespace
 
 QString cost_html(const dem::CostTable& t) {
-  QString h = QStringLiteral("<table cellspacing='0' cellpadding='1'>");
-  for (const QString& row : rows(t).cells) {
-    const QStringList c = row.split(QLatin1Char('|'));
-    const bool head = c[0] == QLatin1String("dt_safety") || c[0] == QLatin1String("search") ||
-                      c[0] == QLatin1String("max_curvature");
-    h += QStringLiteral("<tr>");
-    for (const QString& x : c)
-      h += (head ? QStringLiteral("<th>") : QStringLiteral("<td>")) + x.toHtmlEscaped() +
-           (head ? QStringLiteral("</th>") : QStringLiteral("</td>"));
-    h += QStringLiteral("</tr>");
+  // Narrow enough for the panel: the full figures are in cost_plain (and the tooltip).
+  auto pct = [](double v) { return g(100 * v) + QStringLiteral("%"); };
+  auto k = [](double v) { return v >= 1e4 ? g(v / 1e3, 3) + QStringLiteral("k") : g(v, 3); };
+  QString h =
+      QStringLiteral("<small>now: dt_safety %1, %2 steps per simulated s, %3 per step</small>")
+          .arg(g(t.current.value, 3), k(t.current.steps_per_sim_second), step_ms(t.current));
+  h += QStringLiteral(
+      "<table cellspacing='0' cellpadding='1' style='font-size:small'>"
+      "<tr><th>dt_safety</th><th>wall per sim s</th><th>restitution</th><th>run-out</th></tr>");
+  for (const dem::CostEstimate& c : t.dt_options)
+    h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td></tr>")
+             .arg(g(c.value, 3), wall(c), pct(c.restitution_error), pct(c.runout_bias));
+  h += QStringLiteral("<tr><th>search</th><th>per step</th><th>wall per sim s</th></tr>");
+  for (const dem::CostEstimate& c : t.search_options)
+    h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td></tr>")
+             .arg(QString::fromLatin1(method_name(c.value)), step_ms(c), wall(c));
+  if (!t.curvature_options.empty()) {
+    h += QStringLiteral(
+        "<tr><th>max_curv.</th><th>pieces</th><th>deviation</th><th>travel</th></tr>");
+    for (const dem::CostEstimate& c : t.curvature_options)
+      h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3 m</td><td>%4</td></tr>")
+               .arg(g(c.value, 3), QString::number(c.spline_pieces), g(c.spline_deviation),
+                    pct(c.travel_error));
   }
   h += QStringLiteral(
       "</table><small>errors: the study's reference cases (docs/accuracy-cost.md)</small>");

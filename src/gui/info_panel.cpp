@@ -116,6 +116,7 @@ void InfoPanel::showFrame(const Frame& f, int tracked) {
 
   accuracy_->setText(cost_html(f.cost));
   accuracy_text_ = cost_plain(f.cost);
+  accuracy_->setToolTip(accuracy_text_);
 
   const int k = tracked >= 0 ? f.index_of(tracked) : -1;
   if (k < 0) {

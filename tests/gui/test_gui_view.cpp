@@ -102,6 +102,8 @@ class TestView : public QObject {
     s.step(100);
     QVERIFY(wait_frame(s, [](const Frame& f) { return f.step == 100; }));
     QTRY_VERIFY_WITH_TIMEOUT(w.infoPanel()->text().contains(QStringLiteral("step: 100")), 20000);
+    // The expected cost of the accuracy knobs (dem::cost_table): a row per dt_safety option.
+    QTRY_VERIFY_WITH_TIMEOUT(w.infoPanel()->text().contains(QStringLiteral("cost: 0.05, ")), 20000);
     // Select the floor by clicking it, then press Delete.
     QTRY_VERIFY_WITH_TIMEOUT(w.view()->frame() && w.view()->frame()->step == 100, 20000);
     const QPointF p = w.view()->camera().to_pixel(0.6, 0.0);
