@@ -320,6 +320,11 @@ int main(int argc, char** argv) {
        " | " + fmt("%.3f", auto_margin.seconds) + " | 1.00x | `" + hex(auto_margin.hash) +
        "` | reference |");
   line();
+  line(
+      "The 0.20 row and the automatic row are the same setting (0.2 of the smallest radius, "
+      "which the generated packing puts a little above 4 mm); the difference of their wall "
+      "times is the timing noise of this shared machine.");
+  line();
   line(all_same ? "Every margin gives the bit-identical state: the margin is a pure cost knob "
                   "(no accuracy is at stake), so take the fastest. (The first run of this study "
                   "found that it was not so: walls are cut into pieces no longer than a search "
@@ -386,7 +391,8 @@ int main(int argc, char** argv) {
       "a pile of discs (regular lattice, 0.1 m box, e = 0.7, mu = 0.5) until the kinetic "
       "energy is below 1e-6 of the potential energy released (capped at 2 s simulated). "
       "Accuracy: the error damping makes in a motion it should leave alone, a disc in free "
-      "fall for 0.2 s, and how far from static equilibrium the pile ends "
+      "fall for 0.2 s, and how far from static equilibrium the pile ends (the residual "
+      "vibration that the kinetic-energy criterion lets through) "
       "(|wall support - weight| / weight). Polygon contacts have one model "
       "(docs/polygon-contact.md), "
       "so there are no polygon variants to compare.");

@@ -63,10 +63,14 @@ void stacked_column(std::uint64_t steps) {
 
 // A gas of 120 discs with random velocities (up to 0.7 m/s) in a closed box, no gravity,
 // elastic (e = 1, no friction): kinetic + strain energy keeps within 0.1 % of its start.
+// dt_safety = 0.1 (omega*dt of a pair about 0.06): each elastic collision then loses about
+// 1e-6 of its energy (docs/accuracy-cost.md); at the default 0.2 (about 2e-5 per collision) the
+// ~1e5 collisions of 1e6 steps lose 0.55 %. kn = 4e6 keeps the overlaps below 5 % of r.
 void elastic_box(std::uint64_t steps) {
   Scene s;
   s.settings.gravity = {0, 0};
-  s.add_material(test::material(2500, 1e6, 0.0, 1.0));
+  s.settings.dt_safety = 0.1;
+  s.add_material(test::material(2500, 4e6, 0.0, 1.0));
   test::polyline(s, {{0, 0}, {0.2, 0}, {0.2, 0.2}, {0, 0.2}}, true);
   std::uint64_t st = 11;
   auto u = [&] {
