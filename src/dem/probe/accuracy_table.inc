@@ -22,6 +22,6 @@ constexpr CurvatureRow kCurvatureStudy[] = {
 // search method, step time relative to nbs (795 discs).
 constexpr SearchRow kSearchStudy[] = {
     {SearchMethod::Nbs, 1.000},
-    {SearchMethod::Grid, 0.951},
-    {SearchMethod::AllPairs, 2.289},
+    {SearchMethod::Grid, 0.959},
+    {SearchMethod::AllPairs, 3.218},
 };
