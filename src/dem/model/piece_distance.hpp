@@ -9,13 +9,15 @@
 
 namespace dem {
 
+// Segments measure on the whole line the piece was cut from (closest_on_line_part), so that how
+// a line is cut (which depends on the search cell) changes no bit of a result.
 inline ClosestPoint closest_on_piece(const std::vector<CubicSpline2D>& splines, const WallPiece& p,
                                      Vec2 c) {
   if (p.kind == PieceKind::Arc) return closest_on_arc(c, p.center, p.radius, p.a0, p.sweep);
-  const ClosestPoint cp = closest_on_segment(c, p.a, p.b);
+  const ClosestPoint cp = closest_on_line_part(c, p.la, p.lb, p.t0, p.t1, p.a, p.b);
   if (p.spline < 0) return cp;
   const CubicSpline2D& sp = splines[p.spline];
-  const double u = closest_parameter(sp, c - p.shift, p.u0, p.u1, p.u0 + (p.u1 - p.u0) * cp.t);
+  const double u = closest_parameter(sp, c - p.shift, p.u0, p.u1, p.s0 + (p.s1 - p.s0) * cp.t);
   return {sp.point(u) + p.shift, (u - p.u0) / (p.u1 - p.u0), u == p.u0 ? 1 : (u == p.u1 ? 2 : 0)};
 }
 

@@ -190,8 +190,9 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
           for (size_t k = seg_first.back(); k < wp.pieces.size(); ++k) {
             WallPiece& p = wp.pieces[k];
             p.spline = static_cast<std::int32_t>(wp.splines.size()) - 1;
-            p.u0 = params[i - 1] + (params[i] - params[i - 1]) * p.t0;
-            p.u1 = params[i - 1] + (params[i] - params[i - 1]) * p.t1;
+            p.s0 = params[i - 1], p.s1 = params[i];
+            p.u0 = p.s0 + (p.s1 - p.s0) * p.t0;
+            p.u1 = p.s0 + (p.s1 - p.s0) * p.t1;
             set_curve_bounds(p, wp.splines.back());
           }
         }

@@ -43,6 +43,7 @@ struct WallPiece {
   // stretch's largest distance from the straight piece (a bound for quick rejections).
   std::int32_t spline = -1;
   double u0 = 0.0, u1 = 0.0;
+  double s0 = 0.0, s1 = 0.0;  // the parameters at la and lb (Newton's start: s0 + (s1 - s0) t)
   Vec2 shift;
   Box curve_box;
   double pad = 0.0;
