@@ -42,3 +42,9 @@ set_tests_properties(test_hard_cases PROPERTIES LABELS stability TIMEOUT 1200)
 if(SAND_GUI)
   add_subdirectory(gui)
 endif()
+
+# Scene -> Lua writer (the workbench's Save): round trips through the loader and sand-run.
+sand_lua_test(test_scene_writer unit)
+target_compile_definitions(test_scene_writer PRIVATE SAND_RUN="$<TARGET_FILE:sand-run>"
+                           SAND_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(test_scene_writer sand-run)

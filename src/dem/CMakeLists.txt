@@ -4,6 +4,8 @@ add_library(sand_dem STATIC
   model/scene.cpp
   model/generate.cpp
   model/wall_pieces.cpp
+  model/polygon_spec.cpp
+  model/scene_compare.cpp
   search/search.cpp
   search/all_pairs.cpp
   search/full_grid.cpp

@@ -22,6 +22,23 @@ set_target_properties(sand_gui_core PROPERTIES AUTOMOC ON)
 target_include_directories(sand_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sand_gui_core PUBLIC sand_dem sand_plot Qt6::Widgets Qt6::Charts)
 if(TARGET sand_lua)
+  # The editor (edit/): the scene document, undo commands, tools, panels, script dock, autosave.
+  target_sources(sand_gui_core PRIVATE
+    edit/scene_document.cpp
+    edit/commands.cpp
+    edit/scene_frame.cpp
+    edit/snapping.cpp
+    edit/select_tool.cpp
+    edit/draw_tools.cpp
+    edit/editor.cpp
+    edit/properties_panel.cpp
+    edit/scene_panels.cpp
+    edit/code_editor.cpp
+    edit/script_dock.cpp
+    edit/autosave.cpp
+    edit/editor_window.cpp
+  )
+  target_include_directories(sand_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/edit ${PROJECT_SOURCE_DIR}/src/lua)
   target_link_libraries(sand_gui_core PUBLIC sand_lua)
   target_include_directories(sand_gui_core PRIVATE ${PROJECT_SOURCE_DIR}/src/lua)
   target_compile_definitions(sand_gui_core PRIVATE SAND_HAVE_LUA=1)
@@ -32,3 +49,8 @@ endif()
 
 add_executable(sand main.cpp)
 target_link_libraries(sand PRIVATE sand_gui_core)
+if(TARGET sand_lua)
+  target_compile_definitions(sand PRIVATE SAND_HAVE_LUA=1)
+else()
+  target_compile_definitions(sand PRIVATE SAND_HAVE_LUA=0)
+endif()

@@ -18,6 +18,10 @@
 
 #include "bench.hpp"
 #include "main_window.hpp"
+#if SAND_HAVE_LUA
+#include "editor_window.hpp"
+#include "script_dock.hpp"
+#endif
 
 namespace {
 
@@ -86,7 +90,10 @@ int main(int argc, char** argv) {
                                   QStringLiteral("Extra layers: links,chains,velocities,displacements,resultants,strata,material."),
                                   QStringLiteral("LIST"));
   const QCommandLineOption start(QStringLiteral("run"), QStringLiteral("Start running the scene as soon as it is open."));
-  cli.addOptions({threads, bench, seconds, bare, zoom, keep, layers, start});
+  const QCommandLineOption script(QStringLiteral("script"),
+                                  QStringLiteral("Run a generation script on the opened scene (as the Script dock's Run does: one undo step)."),
+                                  QStringLiteral("FILE"));
+  cli.addOptions({threads, bench, seconds, bare, zoom, keep, layers, start, script});
   cli.process(app);
 
   if (cli.isSet(bench)) {
@@ -122,6 +129,12 @@ int main(int argc, char** argv) {
   w.show();
   const QStringList args = cli.positionalArguments();
   if (!args.isEmpty()) w.openFile(args.front());
+#if SAND_HAVE_LUA
+  if (cli.isSet(script) && w.editor()) {
+    w.editor()->scriptDock()->openScript(cli.value(script));
+    QTimer::singleShot(0, w.editor()->scriptDock(), &sand::gui::ScriptDock::run);
+  }
+#endif
   if (!args.isEmpty() && cli.isSet(start))
     QTimer::singleShot(0, w.session(), &sand::gui::Session::run);
   return QApplication::exec();

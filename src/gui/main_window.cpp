@@ -24,6 +24,9 @@
 #include "scene_view.hpp"
 #include "session.hpp"
 #include "view_export.hpp"
+#if SAND_HAVE_LUA
+#include "editor_window.hpp"
+#endif
 
 namespace sand::gui {
 
@@ -40,12 +43,17 @@ QDockWidget* dock(QMainWindow* w, const QString& title, const QString& name, QWi
 }  // namespace
 
 MainWindow::MainWindow(WorkerOptions opt, QWidget* parent)
-    : QMainWindow(parent), session_(new Session(std::move(opt), this)), view_(new SceneView(this)) {
+    : QMainWindow(parent), session_(new Session(opt, this)), view_(new SceneView(this)) {
   setWindowTitle(QStringLiteral("sand"));
   view_->setMailbox(&session_->mailbox());
   setCentralWidget(view_);
   createDocks();
   createActions();
+#if SAND_HAVE_LUA
+  editor_ = new EditorUi(this, session_, view_, opt.scripts_dir);  // editing (src/gui/edit)
+  QTimer::singleShot(0, editor_, &EditorUi::offerRecovery);
+  run_->setEnabled(true);
+#endif
 
   state_label_ = new QLabel(tr("no scene"));
   time_label_ = new QLabel;
@@ -120,6 +128,7 @@ void MainWindow::createDocks() {
 
 void MainWindow::createActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->setObjectName(QStringLiteral("menu-file"));
   QAction* open = file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::chooseFile);
   recent_menu_ = file->addMenu(tr("Open &recent"));
   file->addSeparator();
@@ -131,11 +140,18 @@ void MainWindow::createActions() {
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->setObjectName(QStringLiteral("menu-edit"));
   delete_ = edit->addAction(tr("&Delete selected block or wall"), this, &MainWindow::deleteSelected);
   delete_->setEnabled(false);
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
-  run_ = run->addAction(tr("&Run"), QKeySequence(Qt::Key_F5), session_, &Session::run);
+  run->setObjectName(QStringLiteral("menu-run"));
+  run_ = run->addAction(tr("&Run"), QKeySequence(Qt::Key_F5), this, [this] {
+#if SAND_HAVE_LUA
+    if (editor_ && editor_->isEditing()) return editor_->runScene();  // a copy of the edited scene
+#endif
+    session_->run();
+  });
   pause_ = run->addAction(tr("&Pause"), QKeySequence(Qt::Key_F6), session_, &Session::pause);
   step_ = run->addAction(tr("&Step (one step)"), QKeySequence(Qt::Key_F10), this, [this] { session_->step(1); });
   advance_ = run->addAction(tr("&Advance one refresh (K steps)"), QKeySequence(Qt::Key_F11), this,
@@ -143,13 +159,14 @@ void MainWindow::createActions() {
   reset_ = run->addAction(tr("Rese&t"), QKeySequence(tr("Ctrl+R")), session_, &Session::reset);
   auto* toggle = new QAction(tr("Run/Pause"), this);
   toggle->setShortcut(QKeySequence(Qt::Key_Space));
-  connect(toggle, &QAction::triggered, this, [this] { session_->running() ? session_->pause() : session_->run(); });
+  connect(toggle, &QAction::triggered, this, [this] { session_->running() ? session_->pause() : run_->trigger(); });
   addAction(toggle);
   for (QAction* a : {run_, pause_, step_, advance_, reset_}) a->setEnabled(false);
   step_->setIconText(tr("Step"));
   advance_->setIconText(tr("Step K"));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->setObjectName(QStringLiteral("menu-view"));
   QAction* fit = view->addAction(tr("&Fit to view"), QKeySequence(tr("F")), view_, &SceneView::fit);
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
@@ -169,6 +186,9 @@ void MainWindow::chooseFile() {
 }
 
 void MainWindow::openFile(const QString& path) {
+#if SAND_HAVE_LUA
+  if (editor_ && editor_->openFile(path)) return addRecent(QFileInfo(path).absoluteFilePath());
+#endif
   pending_path_ = QFileInfo(path).absoluteFilePath();
   statusBar()->showMessage(tr("Opening %1...").arg(path));
   session_->open(path);
@@ -176,6 +196,9 @@ void MainWindow::openFile(const QString& path) {
 
 void MainWindow::openScene(std::shared_ptr<const dem::Scene> scene, const QString& title) {
   pending_path_.clear();
+#if SAND_HAVE_LUA
+  if (editor_) editor_->showRun();
+#endif
   session_->open(std::move(scene), title);
 }
 
@@ -241,6 +264,10 @@ void MainWindow::writeSettings() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+#if SAND_HAVE_LUA
+  if (editor_ && !editor_->maybeClose()) return e->ignore();
+  if (editor_) editor_->closed();
+#endif
   writeSettings();
   e->accept();
 }

@@ -26,6 +26,7 @@ class Session;
 class SceneView;
 class InfoPanel;
 class DisplayPanel;
+class EditorUi;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -38,6 +39,7 @@ class MainWindow : public QMainWindow {
   Session* session() const { return session_; }
   SceneView* view() const { return view_; }
   InfoPanel* infoPanel() const { return info_; }
+  EditorUi* editor() const { return editor_; }  // nullptr without Lua
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -61,6 +63,7 @@ class MainWindow : public QMainWindow {
 
   Session* session_;
   SceneView* view_;
+  EditorUi* editor_ = nullptr;
   InfoPanel* info_ = nullptr;
   DisplayPanel* display_ = nullptr;
   sand::plot::EnergyChart* chart_ = nullptr;

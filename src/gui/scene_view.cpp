@@ -115,6 +115,12 @@ void SceneView::clearSelection() {
   stale();
 }
 
+void SceneView::setInput(ViewInput* in) {
+  input_ = in;
+  dragging_ = false;
+  update();
+}
+
 void SceneView::fit() {
   if (frame_) cam_.fit(frame_->bounds);
   stale();
@@ -149,6 +155,10 @@ void SceneView::paintEvent(QPaintEvent*) {
   }
   QPainter p(this);
   p.drawImage(0, 0, buffer_);
+  if (input_) {
+    p.setRenderHint(QPainter::Antialiasing);
+    input_->viewPaint(p, cam_);
+  }
 }
 
 void SceneView::resizeEvent(QResizeEvent*) {
@@ -162,7 +172,8 @@ void SceneView::resizeEvent(QResizeEvent*) {
 }
 
 void SceneView::mousePressEvent(QMouseEvent* e) {
-  if (e->button() != Qt::LeftButton) return;
+  if (input_ && e->button() != Qt::MiddleButton && input_->viewMouse(e)) return;
+  if (e->button() != Qt::LeftButton && e->button() != Qt::MiddleButton) return;
   press_pos_ = last_pos_ = e->position();
   dragging_ = true;
   moved_ = false;
@@ -172,7 +183,10 @@ void SceneView::mousePressEvent(QMouseEvent* e) {
 void SceneView::mouseMoveEvent(QMouseEvent* e) {
   const dem::Vec2 w = cam_.to_world(e->position());
   emit cursorMoved(w.x, w.y);
-  if (!dragging_) return;
+  if (!dragging_) {
+    if (input_) input_->viewMouse(e);
+    return;
+  }
   const QPointF d = e->position() - last_pos_;
   last_pos_ = e->position();
   if (!moved_ && (e->position() - press_pos_).manhattanLength() < 4) return;
@@ -182,7 +196,8 @@ void SceneView::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void SceneView::mouseReleaseEvent(QMouseEvent* e) {
-  if (e->button() != Qt::LeftButton || !dragging_) return;
+  if (input_ && !dragging_ && input_->viewMouse(e)) return;
+  if ((e->button() != Qt::LeftButton && e->button() != Qt::MiddleButton) || !dragging_) return;
   dragging_ = false;
   unsetCursor();
   if (moved_) {
@@ -191,7 +206,7 @@ void SceneView::mouseReleaseEvent(QMouseEvent* e) {
     stale();
     return;
   }
-  if (!frame_) return;
+  if (!frame_ || input_) return;
   // A click: a block is tracked (and selected), a wall is selected; empty space clears.
   const dem::Vec2 w = cam_.to_world(e->position());
   const int b = pick_block(*frame_, w, pickTolerance());
@@ -207,6 +222,7 @@ void SceneView::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 void SceneView::mouseDoubleClickEvent(QMouseEvent* e) {
+  if (input_ && input_->viewMouse(e)) return;
   // On empty space: fit the scene (on a block the first click already tracked it).
   if (e->button() == Qt::LeftButton && (!frame_ || pick_block(*frame_, cam_.to_world(e->position()), pickTolerance()) < 0))
     fit();
@@ -221,6 +237,7 @@ void SceneView::wheelEvent(QWheelEvent* e) {
 }
 
 void SceneView::keyPressEvent(QKeyEvent* e) {
+  if (input_ && input_->viewKey(e)) return;
   switch (e->key()) {
     case Qt::Key_F: fit(); return;
     case Qt::Key_Plus: case Qt::Key_Equal: cam_.zoom_at(QPointF(width() / 2.0, height() / 2.0), 1.25); stale(); return;

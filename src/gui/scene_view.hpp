@@ -19,6 +19,16 @@ namespace sand::gui {
 
 class FrameMailbox;
 
+// Editing: an input handler set on the view gets the left button, the keys and an overlay to
+// paint (the workbench's editor); the middle button always pans.
+class ViewInput {
+ public:
+  virtual ~ViewInput() = default;
+  virtual bool viewMouse(QMouseEvent* e) = 0;  // press, move, release, double-click; true: used
+  virtual bool viewKey(QKeyEvent* e) = 0;
+  virtual void viewPaint(QPainter& p, const Camera& cam) = 0;
+};
+
 class SceneView : public QWidget {
   Q_OBJECT
  public:
@@ -36,6 +46,8 @@ class SceneView : public QWidget {
   void setTracked(int block_id);     // -1: none; the path restarts
   void setHighlighted(int block_id); // -1: none
   void clearSelection();
+  void setInput(ViewInput* in);  // nullptr: the viewer's own clicks (track, select)
+  ViewInput* input() const { return input_; }
 
   void setContinuousRepaint(bool on) { continuous_ = on; }  // repaint every tick (benchmark)
   quint64 framesShown() const { return frames_shown_; }     // distinct frames taken
@@ -76,6 +88,7 @@ class SceneView : public QWidget {
   double pickTolerance() const { return 4.0 / cam_.scale; }  // 4 pixels, in metres
 
   FrameMailbox* box_ = nullptr;
+  ViewInput* input_ = nullptr;
   FramePtr frame_;
   Camera cam_;
   DrawOptions opt_;

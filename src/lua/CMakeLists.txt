@@ -9,6 +9,7 @@ add_library(sand_lua STATIC
   bind_generate.cpp
   bind_sim.cpp
   script_runner.cpp
+  scene_writer.cpp
 )
 target_include_directories(sand_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sand_lua PUBLIC sand_dem PkgConfig::LUA54)

@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "context.hpp"
 #include "errors.hpp"
+#include "model/polygon_spec.hpp"
 
 namespace sand::lua::detail {
 
@@ -261,27 +262,9 @@ int scene_polygon(lua_State* L) {
   dem::BlockSpec b;
   b.kind = dem::BlockKind::Polygon;
   b.vertices = a.points("vertices");
-  const std::size_t n = b.vertices.size();
-  if (n < 3) a.bad("vertices", "a polygon needs at least 3 vertices");
   // Area centroid and bounding radius; convex in either winding.
-  double area2 = 0.0, sign = 0.0;
-  dem::Vec2 c{};
-  for (std::size_t k = 0; k < n; ++k) {
-    const dem::Vec2 p = b.vertices[k], q = b.vertices[(k + 1) % n], r = b.vertices[(k + 2) % n];
-    const double cr = dem::cross(p, q);
-    area2 += cr;
-    c += (p + q) * cr;
-    const double turn = dem::cross(q - p, r - q);
-    if (turn != 0.0) {
-      if (sign != 0.0 && (turn > 0.0) != (sign > 0.0))
-        a.bad("vertices", "the polygon must be convex");
-      sign = turn;
-    }
-  }
-  if (!(std::abs(area2) > 0.0) || !std::isfinite(area2))
-    a.bad("vertices", "the vertices enclose no area");
-  b.position = c / (3.0 * area2);
-  for (const dem::Vec2& v : b.vertices) b.radius = std::max(b.radius, dem::norm(v - b.position));
+  const std::string wrong = dem::set_polygon_geometry(b);
+  if (!wrong.empty()) a.bad("vertices", wrong);
   block_common(L, a, *sb.scene, b);
   const int id = sb.scene->add_block(std::move(b));
   lua_pushinteger(L, id);
