@@ -167,10 +167,8 @@ TEST_CASE("the examples round-trip through the writer", "[writer]") {
     const dem::Scene back = load(text);
     const std::string text2 = write_scene_lua(back);
     CHECK(text2 == text);
-    // Generated polygons carry the generator's centroid, which the loader recomputes from the
-    // vertices (equal to rounding); from the first reload on, everything is exact.
+    CHECK(dem::scene_difference(*r.scene, back) == "");
     CHECK(dem::scene_difference(back, load(text2)) == "");
-    if (std::string(name) != "rockfall.lua") CHECK(dem::scene_difference(*r.scene, back) == "");
   }
 }
 

@@ -15,6 +15,10 @@ std::string lua_number(double v) {
   if (std::isnan(v)) return "(0/0)";
   if (v == 0.0) return std::signbit(v) ? "-0.0" : "0";
   char buf[40];
+  if (std::abs(v) < 1e15 && std::floor(v) == v) {  // integral: no exponent ("2650", not "2.65e+03")
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   for (int digits = 1; digits <= 17; ++digits) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
     if (std::strtod(buf, nullptr) == v) break;

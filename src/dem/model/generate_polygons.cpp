@@ -1,5 +1,6 @@
 // Polygon generation (see generate_polygons.hpp): lattice sites, obstacles binned in a grid.
 #include "model/generate_polygons.hpp"
+#include "model/polygon_spec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -159,12 +160,11 @@ GenerateResult generate_polygons(Scene& scene, const PolygonGenerateSpec& g) {
       }
       const double rho = g.density_min > 0.0 ? rng.uniform(g.density_min, g.density_max) : -1.0;
       if (c.x + R > region.hi.x || c.y + R > region.hi.y || obstacles.hits(c, R)) continue;
-      const ConvexPolygon poly = polygon_from_vertices(v);
       BlockSpec b;
       b.kind = BlockKind::Polygon;
       b.vertices = std::move(v);
-      b.position = poly.centroid;
-      b.radius = poly.bounding_radius;
+      // As the Lua loader computes it, so a saved and reloaded scene is bit-identical.
+      if (!set_polygon_geometry(b).empty()) continue;
       b.material = g.material;
       b.density = rho;
       b.velocity = g.velocity;
