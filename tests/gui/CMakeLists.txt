@@ -21,3 +21,12 @@ add_test(NAME test_gui_no_display
          COMMAND sh -c "out=$(env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM \"$1\" scene.lua 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 4 ] && echo \"$out\" | grep -q 'use sand-run'"
                  sh $<TARGET_FILE:sand>)
 set_tests_properties(test_gui_no_display PROPERTIES LABELS unit TIMEOUT 60)
+
+# The editor (issue 5): tools, undo, save/load, panels, the script dock; autosave recovery
+# after a SIGKILLed `sand`.
+if(TARGET sand_lua)
+  sand_gui_test(test_gui_editor)
+  sand_gui_test(test_gui_autosave)
+  target_compile_definitions(test_gui_autosave PRIVATE SAND_EXE="$<TARGET_FILE:sand>")
+  add_dependencies(test_gui_autosave sand)
+endif()

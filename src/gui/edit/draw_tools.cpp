@@ -55,6 +55,7 @@ void DiscTool::move(const ToolEvent& e) {
 
 void DiscTool::release(const ToolEvent& e) {
   if (!centre_ || e.button != Qt::LeftButton) return;
+  radius_ = dem::norm(e.world - *centre_);
   const double pixels = radius_ * ctx().camera().scale;
   dem::BlockSpec b;
   b.position = *centre_;
@@ -145,7 +146,11 @@ void PointsTool::move(const ToolEvent& e) {
   if (!points_.empty()) repaint();
 }
 
-void PointsTool::doubleClick(const ToolEvent&) { finish(false); }
+void PointsTool::doubleClick(const ToolEvent& e) {
+  // Qt sends press, release, double-click, release: the press has added the point already.
+  if (points_.empty() || !(points_.back() == e.world)) points_.push_back(e.world);
+  finish(false);
+}
 
 bool PointsTool::key(QKeyEvent* e) {
   if (e->key() == Qt::Key_Return || e->key() == Qt::Key_Enter) return finish(false) || true;
