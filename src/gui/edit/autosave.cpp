@@ -33,12 +33,15 @@ Autosave::Autosave(SceneDocument* doc, QObject* parent) : QObject(parent), doc_(
   delay_.setSingleShot(true);
   delay_.setInterval(kDelayMs);
   period_.setInterval(kPeriodMs);
-  connect(&delay_, &QTimer::timeout, this, [this] { saveNow(); });
+  connect(&delay_, &QTimer::timeout, this, [this] {
+    if (doc_->isModified()) saveNow();
+  });
   connect(&period_, &QTimer::timeout, this, [this] {
     if (doc_->isModified()) saveNow();
   });
   period_.start();
-  connect(doc_, &SceneDocument::changed, this, &Autosave::edited);
+  // After the stack has moved (during a command's redo the document is not yet "modified").
+  connect(doc_->undoStack(), &QUndoStack::indexChanged, this, &Autosave::edited);
   connect(doc_, &SceneDocument::modifiedChanged, this, [this](bool modified) {
     if (!modified) discard();  // saved, or undone back to the saved state
   });
@@ -47,7 +50,7 @@ Autosave::Autosave(SceneDocument* doc, QObject* parent) : QObject(parent), doc_(
 Autosave::~Autosave() = default;  // a crash never gets here: the files stay for recovery
 
 void Autosave::edited() {
-  if (!doc_->isModified()) return;
+  if (!doc_->isModified()) return;  // back at the saved state (modifiedChanged discards)
   if (++pending_ >= kEditsNow) return void(saveNow());
   if (!delay_.isActive()) delay_.start();  // not restarted: a long drag still saves every second
 }
