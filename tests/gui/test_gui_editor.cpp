@@ -6,6 +6,7 @@
 // instruction limit end a runaway script.
 #include <QApplication>
 #include <QCheckBox>
+#include <QDir>
 #include <QComboBox>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -409,6 +410,24 @@ class TestEditor : public QObject {
     QVERIFY(dock.console()->toPlainText().contains(QStringLiteral("colour")));
     QVERIFY(b.doc.scene().blocks.empty());  // all or nothing
     QCOMPARE(b.undo().count(), 0);
+  }
+
+  void the_shipped_generation_scripts_add_blocks() {
+    const QDir dir(QStringLiteral(SAND_SCRIPTS_DIR));
+    const QStringList gens = dir.entryList({QStringLiteral("gen_*.lua")}, QDir::Files, QDir::Name);
+    QVERIFY(gens.size() >= 4);
+    for (const QString& g : gens) {
+      Bench b;
+      ScriptDock dock(&b.doc);
+      dock.setScriptsDir(dir.absolutePath());
+      dock.openScript(dir.absoluteFilePath(g));
+      QSignalSpy done(&dock, &ScriptDock::finished);
+      dock.run();
+      QVERIFY(done.wait(60000));
+      QVERIFY2(done.first().at(0).toBool(), qPrintable(g + QStringLiteral(": ") + dock.console()->toPlainText()));
+      QVERIFY2(b.doc.scene().blocks.size() > 20, qPrintable(g));
+      QCOMPARE(b.undo().count(), 1);
+    }
   }
 
   void stop_and_the_instruction_limit_end_a_runaway_script() {
