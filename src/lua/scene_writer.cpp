@@ -47,10 +47,9 @@ std::string quoted(const std::string& s) {
 
 bool identifier(const std::string& s) {
   static const std::set<std::string> reserved = {
-      "and",    "break", "do",   "else", "elseif", "end",   "false", "for",  "function",
-      "goto",   "if",    "in",   "local", "nil",   "not",   "or",    "repeat", "return",
-      "then",   "true",  "until", "while", "scene", "sand", "math",  "string", "table",
-      "print",  "require"};
+      "and",   "break", "do",    "else", "elseif", "end",    "false",  "for",    "function", "goto",
+      "if",    "in",    "local", "nil",  "not",    "or",     "repeat", "return", "then",     "true",
+      "until", "while", "scene", "sand", "math",   "string", "table",  "print",  "require"};
   if (s.empty() || s.size() > 40 || reserved.count(s)) return false;
   if (!(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
   for (unsigned char c : s)
@@ -58,7 +57,9 @@ bool identifier(const std::string& s) {
   return true;
 }
 
-std::string vec(dem::Vec2 p) { return "{" + lua_number(p.x) + ", " + lua_number(p.y) + "}"; }
+std::string vec(dem::Vec2 p) {
+  return "{" + lua_number(p.x) + ", " + lua_number(p.y) + "}";
+}
 
 std::string points(const std::vector<dem::Vec2>& pts) {
   std::string out = "{";
@@ -94,10 +95,17 @@ class Writer {
     if (st.thickness != 1.0) o_ << "  thickness = " << lua_number(st.thickness) << ",\n";
     o_ << "  damping = { kind = \"" << dem::to_string(st.damping) << "\"";
     switch (st.damping) {
-      case dem::DampingKind::None: break;
-      case dem::DampingKind::Local: o_ << ", alpha = " << lua_number(st.damping_value); break;
-      case dem::DampingKind::Viscous: o_ << ", c = " << lua_number(st.damping_value); break;
-      case dem::DampingKind::Adaptive: o_ << ", ratio = " << lua_number(st.damping_value); break;
+      case dem::DampingKind::None:
+        break;
+      case dem::DampingKind::Local:
+        o_ << ", alpha = " << lua_number(st.damping_value);
+        break;
+      case dem::DampingKind::Viscous:
+        o_ << ", c = " << lua_number(st.damping_value);
+        break;
+      case dem::DampingKind::Adaptive:
+        o_ << ", ratio = " << lua_number(st.damping_value);
+        break;
     }
     o_ << " },\n";
     o_ << "  search = \"" << dem::to_string(st.search) << "\",\n";
@@ -111,12 +119,13 @@ class Writer {
   }
 
   void materials() {
-    if (!s_.materials.empty()) o_ << "\n-- Materials (a block or wall without one gets the first)\n";
+    if (!s_.materials.empty())
+      o_ << "\n-- Materials (a block or wall without one gets the first)\n";
     std::set<std::string> used;
     for (std::size_t k = 0; k < s_.materials.size(); ++k) {
       const dem::Material& m = s_.materials[k];
-      std::string var = identifier(m.name) && !used.count(m.name) ? m.name
-                                                                   : "material" + std::to_string(k + 1);
+      std::string var =
+          identifier(m.name) && !used.count(m.name) ? m.name : "material" + std::to_string(k + 1);
       while (used.count(var)) var += "_";
       used.insert(var);
       vars_.push_back(var);

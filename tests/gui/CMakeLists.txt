@@ -31,3 +31,11 @@ if(TARGET sand_lua)
   target_compile_definitions(test_gui_autosave PRIVATE SAND_EXE="$<TARGET_FILE:sand>")
   add_dependencies(test_gui_autosave sand)
 endif()
+
+# The README's editor screenshot (not a test): editor_screenshot docs/screenshot-editor.png
+if(TARGET sand_lua)
+  add_executable(editor_screenshot editor_screenshot.cpp)
+  target_link_libraries(editor_screenshot PRIVATE sand_gui_core Qt6::Test)
+  target_compile_definitions(editor_screenshot PRIVATE SAND_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+                             SAND_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endif()

@@ -53,7 +53,8 @@ class TestAutosave : public QObject {
           "scene:spline { points = {{-1, 0.2}, {0, -0.1}, {1, 0}}, max_curvature = 0.1 }\n"
           "return scene\n");
     write(gen,
-          "sand.generate { scene = scene, region = {-0.5, 0.1, 0.5, 0.4}, radius = {min = 0.008, max = 0.012},\n"
+          "sand.generate { scene = scene, region = {-0.5, 0.1, 0.5, 0.4}, radius = {min = 0.008, "
+          "max = 0.012},\n"
           "                layout = \"dense\", seed = 3 }\n");
     // The scene the child should have when it is killed.
     sand::lua::ScriptOptions o;
@@ -71,11 +72,13 @@ class TestAutosave : public QObject {
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir_.filePath(QStringLiteral("config")));
     child.setProcessEnvironment(env);
     child.setProcessChannelMode(QProcess::ForwardedChannels);
-    child.start(QStringLiteral(SAND_EXE), {scene, QStringLiteral("--script"), gen, QStringLiteral("--threads"), QStringLiteral("1")});
+    child.start(QStringLiteral(SAND_EXE), {scene, QStringLiteral("--script"), gen,
+                                           QStringLiteral("--threads"), QStringLiteral("1")});
     QVERIFY(child.waitForStarted(20000));
     const QString file = autosave + QStringLiteral("/autosave-%1.lua").arg(child.processId());
     // The autosave holds the edit (every disc) a moment after it is made.
-    QTRY_VERIFY_WITH_TIMEOUT(read(file).count("scene:disc") == static_cast<int>(expected.blocks.size()), 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        read(file).count("scene:disc") == static_cast<int>(expected.blocks.size()), 30000);
     QVERIFY(QFile::exists(autosave + QStringLiteral("/autosave-%1.lock").arg(child.processId())));
     child.kill();  // SIGKILL: no clean-up of any kind
     QVERIFY(child.waitForFinished(20000));
@@ -115,7 +118,8 @@ class TestAutosave : public QObject {
     QDir().mkpath(autosave);
     // An autosave left by a session that is gone (pid 999999999 is not running).
     write(autosave + QStringLiteral("/autosave-999999999.lua"),
-          "-- sand autosave of: \nlocal scene = sand.scene {}\nscene:material { name = 'm', density = 1, kn = 1 }\nreturn scene\n");
+          "-- sand autosave of: \nlocal scene = sand.scene {}\nscene:material { name = 'm', "
+          "density = 1, kn = 1 }\nreturn scene\n");
     qputenv("SAND_AUTOSAVE_DIR", autosave.toLocal8Bit());
     QCOMPARE(Autosave::orphans().size(), 1);
     qputenv("SAND_RECOVER", "no");

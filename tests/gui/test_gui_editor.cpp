@@ -6,8 +6,8 @@
 // instruction limit end a runaway script.
 #include <QApplication>
 #include <QCheckBox>
-#include <QDir>
 #include <QComboBox>
+#include <QDir>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QSettings>
@@ -20,8 +20,8 @@
 #include "code_editor.hpp"
 #include "commands.hpp"
 #include "editor.hpp"
-#include "model/scene_compare.hpp"
 #include "model/polygon_spec.hpp"
+#include "model/scene_compare.hpp"
 #include "model/wall_pieces.hpp"
 #include "properties_panel.hpp"
 #include "scene_document.hpp"
@@ -36,9 +36,13 @@ using namespace sand::gui;
 
 namespace {
 
-std::string text_of(const dem::Scene& s) { return sand::lua::write_scene_lua(s); }
+std::string text_of(const dem::Scene& s) {
+  return sand::lua::write_scene_lua(s);
+}
 
-bool near(double a, double b) { return std::abs(a - b) < 1e-9; }
+bool near(double a, double b) {
+  return std::abs(a - b) < 1e-9;
+}
 
 // A document, a view 800 x 600 at 100 pixels per metre centred on (0, 0), an editor on it,
 // snapping to a 5 cm grid (so clicked points are exact multiples of 0.05 m).
@@ -58,10 +62,16 @@ struct Bench {
     editor.snapOptions().vertices = false;
   }
   QPoint px(double x, double y) const { return view.camera().to_pixel(x, y).toPoint(); }
-  void press(double x, double y) { QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, px(x, y)); }
+  void press(double x, double y) {
+    QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, px(x, y));
+  }
   void move(double x, double y) { QTest::mouseMove(&view, px(x, y)); }
-  void release(double x, double y) { QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, px(x, y)); }
-  void click(double x, double y, Qt::KeyboardModifiers m = Qt::NoModifier) { QTest::mouseClick(&view, Qt::LeftButton, m, px(x, y)); }
+  void release(double x, double y) {
+    QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, px(x, y));
+  }
+  void click(double x, double y, Qt::KeyboardModifiers m = Qt::NoModifier) {
+    QTest::mouseClick(&view, Qt::LeftButton, m, px(x, y));
+  }
   void drag(double x0, double y0, double x1, double y1, int steps = 5) {
     press(x0, y0);
     for (int k = 1; k <= steps; ++k) move(x0 + (x1 - x0) * k / steps, y0 + (y1 - y0) * k / steps);
@@ -71,7 +81,8 @@ struct Bench {
   // A move with no button down (QTest's goes through QCursor, which offscreen does not move).
   void hover(double x, double y) {
     const QPointF p = view.camera().to_pixel(x, y);
-    QMouseEvent e(QEvent::MouseMove, p, view.mapToGlobal(p), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent e(QEvent::MouseMove, p, view.mapToGlobal(p), Qt::NoButton, Qt::NoButton,
+                  Qt::NoModifier);
     QApplication::sendEvent(&view, &e);
   }
   QUndoStack& undo() { return *doc.undoStack(); }
@@ -113,7 +124,8 @@ class TestEditor : public QObject {
     QCOMPARE(b.doc.scene().walls.size(), std::size_t(1));
     const dem::WallSpec s = b.doc.scene().walls[0];
     QCOMPARE(s.kind, dem::WallKind::Segment);
-    QVERIFY(near(s.points[0].x, -1) && near(s.points[0].y, -1) && near(s.points[1].x, 1) && near(s.points[1].y, -0.5));
+    QVERIFY(near(s.points[0].x, -1) && near(s.points[0].y, -1) && near(s.points[1].x, 1) &&
+            near(s.points[1].y, -0.5));
 
     b.editor.setTool(ToolId::Polyline);  // open: double-click finishes
     b.click(-1, 1), b.click(0, 1.5);
@@ -165,7 +177,8 @@ class TestEditor : public QObject {
     const std::vector<dem::Vec2> preview = tool->previewLine();
     QVERIFY(preview.size() > 5);
     QVERIFY(!said.isEmpty());
-    QCOMPARE(said.last().at(0).toString(), QStringLiteral("LWall: %1 pieces").arg(preview.size() - 1));
+    QCOMPARE(said.last().at(0).toString(),
+             QStringLiteral("LWall: %1 pieces").arg(preview.size() - 1));
     b.key(Qt::Key_Return);
     QCOMPARE(b.doc.scene().walls.size(), std::size_t(1));
     const dem::WallSpec w = b.doc.scene().walls[0];
@@ -221,7 +234,8 @@ class TestEditor : public QObject {
     // Dragging the selection: many moves, one undo step, moved by the snapped delta.
     b.drag(0.1, 0.1, 0.3, -0.2, 10);
     QCOMPARE(b.undo().count(), 1);
-    QVERIFY(near(b.doc.scene().blocks[0].position.x, 0.3) && near(b.doc.scene().blocks[0].position.y, -0.2));
+    QVERIFY(near(b.doc.scene().blocks[0].position.x, 0.3) &&
+            near(b.doc.scene().blocks[0].position.y, -0.2));
     QVERIFY(near(b.doc.scene().blocks[1].position.x, 0.7));
     QVERIFY(near(b.doc.scene().blocks[2].position.x, -0.5));  // not selected: not moved
     history.push_back(text_of(b.doc.scene()));
@@ -236,9 +250,11 @@ class TestEditor : public QObject {
     QTest::mousePress(&b.view, Qt::LeftButton, Qt::ShiftModifier, b.px(c.x + r, c.y));
     for (int k = 1; k <= 6; ++k) {
       const double a = M_PI / 2 * k / 6;
-      QMouseEvent ev(QEvent::MouseMove, b.view.camera().to_pixel(c.x + r * std::cos(a), c.y + r * std::sin(a)),
-                     b.view.mapToGlobal(b.view.camera().to_pixel(c.x + r * std::cos(a), c.y + r * std::sin(a))), Qt::NoButton,
-                     Qt::LeftButton, Qt::ShiftModifier);
+      QMouseEvent ev(QEvent::MouseMove,
+                     b.view.camera().to_pixel(c.x + r * std::cos(a), c.y + r * std::sin(a)),
+                     b.view.mapToGlobal(
+                         b.view.camera().to_pixel(c.x + r * std::cos(a), c.y + r * std::sin(a))),
+                     Qt::NoButton, Qt::LeftButton, Qt::ShiftModifier);
       QApplication::sendEvent(&b.view, &ev);
     }
     QTest::mouseRelease(&b.view, Qt::LeftButton, Qt::ShiftModifier, b.px(c.x, c.y + r));
@@ -376,7 +392,8 @@ class TestEditor : public QObject {
     Bench b;
     ScriptDock dock(&b.doc);
     const QString code = QStringLiteral(
-        "local n = sand.generate { scene = scene, region = {0, 0, 0.2, 0.1}, radius = 0.01, layout = \"regular\" }\n"
+        "local n = sand.generate { scene = scene, region = {0, 0, 0.2, 0.1}, radius = 0.01, layout "
+        "= \"regular\" }\n"
         "print('made ' .. n)\n");
     dem::Scene expected = b.doc.scene();
     sand::lua::run_on_scene(code.toStdString(), "check.lua", expected, {});
@@ -389,7 +406,8 @@ class TestEditor : public QObject {
     QCOMPARE(done.first().at(0).toBool(), true);
     QCOMPARE(dem::scene_difference(b.doc.scene(), expected), std::string());
     QCOMPARE(b.undo().count(), 1);
-    QVERIFY(dock.console()->toPlainText().contains(QStringLiteral("made %1").arg(expected.blocks.size())));
+    QVERIFY(dock.console()->toPlainText().contains(
+        QStringLiteral("made %1").arg(expected.blocks.size())));
     b.undo().undo();
     QCOMPARE(text_of(b.doc.scene()), before);
   }
@@ -424,7 +442,8 @@ class TestEditor : public QObject {
       QSignalSpy done(&dock, &ScriptDock::finished);
       dock.run();
       QVERIFY(done.wait(60000));
-      QVERIFY2(done.first().at(0).toBool(), qPrintable(g + QStringLiteral(": ") + dock.console()->toPlainText()));
+      QVERIFY2(done.first().at(0).toBool(),
+               qPrintable(g + QStringLiteral(": ") + dock.console()->toPlainText()));
       QVERIFY2(b.doc.scene().blocks.size() > 20, qPrintable(g));
       QCOMPARE(b.undo().count(), 1);
     }
@@ -433,7 +452,9 @@ class TestEditor : public QObject {
   void stop_and_the_instruction_limit_end_a_runaway_script() {
     Bench b;
     ScriptDock dock(&b.doc);
-    dock.setScript(QStringLiteral("scene:disc { x = 0, y = 0, radius = 0.01 }\nwhile true do end\n"), QStringLiteral("loop.lua"));
+    dock.setScript(
+        QStringLiteral("scene:disc { x = 0, y = 0, radius = 0.01 }\nwhile true do end\n"),
+        QStringLiteral("loop.lua"));
     QSignalSpy done(&dock, &ScriptDock::finished);
     dock.run();
     QTest::qWait(200);

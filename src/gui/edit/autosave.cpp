@@ -20,12 +20,14 @@ const QByteArray kHeader = "-- sand autosave of: ";
 QString Autosave::directory() {
   const QByteArray env = qgetenv("SAND_AUTOSAVE_DIR");
   if (!env.isEmpty()) return QString::fromLocal8Bit(env);
-  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+         QStringLiteral("/autosave");
 }
 
 Autosave::Autosave(SceneDocument* doc, QObject* parent) : QObject(parent), doc_(doc) {
   QDir().mkpath(directory());
-  const QString base = directory() + QStringLiteral("/autosave-%1").arg(QCoreApplication::applicationPid());
+  const QString base =
+      directory() + QStringLiteral("/autosave-%1").arg(QCoreApplication::applicationPid());
   file_ = base + QStringLiteral(".lua");
   lock_ = std::make_unique<QLockFile>(base + QStringLiteral(".lock"));
   lock_->setStaleLockTime(0);
@@ -59,8 +61,9 @@ bool Autosave::saveNow() {
   delay_.stop();
   pending_ = 0;
   QSaveFile f(file_);
-  const QByteArray text = kHeader + doc_->path().toUtf8() + "\n" +
-                          QByteArray::fromStdString(sand::lua::write_scene_lua(doc_->scene(), "autosave"));
+  const QByteArray text =
+      kHeader + doc_->path().toUtf8() + "\n" +
+      QByteArray::fromStdString(sand::lua::write_scene_lua(doc_->scene(), "autosave"));
   if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size() || !f.commit()) {
     error_ = f.errorString();
     return false;
@@ -80,7 +83,8 @@ QList<Autosave::Orphan> Autosave::orphans() {
   QList<Orphan> out;
   const QDir dir(directory());
   const QString own = QStringLiteral("autosave-%1.lua").arg(QCoreApplication::applicationPid());
-  for (const QFileInfo& fi : dir.entryInfoList({QStringLiteral("autosave-*.lua")}, QDir::Files, QDir::Time)) {
+  for (const QFileInfo& fi :
+       dir.entryInfoList({QStringLiteral("autosave-*.lua")}, QDir::Files, QDir::Time)) {
     if (fi.fileName() == own) continue;
     Orphan o;
     o.file = fi.absoluteFilePath();

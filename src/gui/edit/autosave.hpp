@@ -18,17 +18,17 @@ namespace sand::gui {
 class Autosave : public QObject {
   Q_OBJECT
  public:
-  static constexpr int kDelayMs = 1000;      // after an edit
-  static constexpr int kPeriodMs = 30000;    // while there is unsaved work
-  static constexpr int kEditsNow = 20;       // this many edits within the delay: save at once
+  static constexpr int kDelayMs = 1000;    // after an edit
+  static constexpr int kPeriodMs = 30000;  // while there is unsaved work
+  static constexpr int kEditsNow = 20;     // this many edits within the delay: save at once
 
   explicit Autosave(SceneDocument* doc, QObject* parent = nullptr);
   ~Autosave() override;
 
   static QString directory();
   QString file() const { return file_; }
-  bool saveNow();   // false if it could not write (says why in lastError)
-  void discard();   // the work is saved or thrown away: no autosave left
+  bool saveNow();  // false if it could not write (says why in lastError)
+  void discard();  // the work is saved or thrown away: no autosave left
   QString lastError() const { return error_; }
   int saves() const { return saves_; }
 

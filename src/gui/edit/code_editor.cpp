@@ -40,11 +40,15 @@ int CodeEditor::lineNumberAreaWidth() const {
   return 8 + fontMetrics().horizontalAdvance(QLatin1Char('9')) * std::max(3, digits);
 }
 
-void CodeEditor::updateMargins() { setViewportMargins(lineNumberAreaWidth(), 0, 0, 0); }
+void CodeEditor::updateMargins() {
+  setViewportMargins(lineNumberAreaWidth(), 0, 0, 0);
+}
 
 void CodeEditor::updateArea(const QRect& rect, int dy) {
-  if (dy) numbers_->scroll(0, dy);
-  else numbers_->update(0, rect.y(), numbers_->width(), rect.height());
+  if (dy)
+    numbers_->scroll(0, dy);
+  else
+    numbers_->update(0, rect.y(), numbers_->width(), rect.height());
   if (rect.contains(viewport()->rect())) updateMargins();
 }
 
@@ -64,7 +68,8 @@ void CodeEditor::paintLineNumbers(QPaintEvent* e) {
   while (block.isValid() && top <= e->rect().bottom()) {
     if (block.isVisible() && bottom >= e->rect().top()) {
       p.setPen(n + 1 == error_line_ ? QColor(176, 0, 32) : QColor(140, 140, 140));
-      p.drawText(0, top, numbers_->width() - 4, fontMetrics().height(), Qt::AlignRight, QString::number(n + 1));
+      p.drawText(0, top, numbers_->width() - 4, fontMetrics().height(), Qt::AlignRight,
+                 QString::number(n + 1));
     }
     block = block.next();
     top = bottom;
@@ -111,19 +116,26 @@ LuaHighlighter::LuaHighlighter(QTextDocument* doc) : QSyntaxHighlighter(doc) {
   string_.setForeground(QColor(160, 20, 20));
   comment_.setForeground(QColor(90, 130, 90));
   comment_.setFontItalic(true);
+  rules_.push_back(
+      {QRegularExpression(QStringLiteral(
+           "\\b(and|break|do|else|elseif|end|false|for|function|goto|if|in|local|nil|not|or|repeat|"
+           "return|then|true|until|while)\\b")),
+       keyword});
   rules_.push_back({QRegularExpression(QStringLiteral(
-                        "\\b(and|break|do|else|elseif|end|false|for|function|goto|if|in|local|nil|not|or|repeat|"
-                        "return|then|true|until|while)\\b")),
-                    keyword});
-  rules_.push_back({QRegularExpression(QStringLiteral("\\b(sand|scene|math|string|table|print|require|ipairs|pairs)\\b")), api});
-  rules_.push_back({QRegularExpression(QStringLiteral("\\b(0[xX][0-9a-fA-F]+|\\d+\\.?\\d*([eE][-+]?\\d+)?|\\.\\d+([eE][-+]?\\d+)?)\\b")), number});
+                        "\\b(sand|scene|math|string|table|print|require|ipairs|pairs)\\b")),
+                    api});
+  rules_.push_back(
+      {QRegularExpression(QStringLiteral(
+           "\\b(0[xX][0-9a-fA-F]+|\\d+\\.?\\d*([eE][-+]?\\d+)?|\\.\\d+([eE][-+]?\\d+)?)\\b")),
+       number});
 }
 
 void LuaHighlighter::highlightBlock(const QString& text) {
   for (const Rule& r : rules_)
     for (auto it = r.re.globalMatch(text); it.hasNext();) {
       const auto m = it.next();
-      setFormat(static_cast<int>(m.capturedStart()), static_cast<int>(m.capturedLength()), r.format);
+      setFormat(static_cast<int>(m.capturedStart()), static_cast<int>(m.capturedLength()),
+                r.format);
     }
   // Strings, comments and long brackets, left to right (state 1: inside a long comment,
   // state 2: inside a long string, carried to the next line).
@@ -141,8 +153,10 @@ void LuaHighlighter::highlightBlock(const QString& text) {
     return end + 2;
   };
   setCurrentBlockState(0);
-  if (state == 1) i = close_long(0, comment_, 1);
-  else if (state == 2) i = close_long(0, string_, 2);
+  if (state == 1)
+    i = close_long(0, comment_, 1);
+  else if (state == 2)
+    i = close_long(0, string_, 2);
   while (i < n) {
     const QChar c = text[i];
     if (c == QLatin1Char('-') && i + 1 < n && text[i + 1] == QLatin1Char('-')) {

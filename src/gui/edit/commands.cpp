@@ -14,8 +14,10 @@ int next_drag_serial() {
 }
 
 AddBlock::AddBlock(SceneDocument* doc, dem::BlockSpec b)
-    : QUndoCommand(b.kind == dem::BlockKind::Disc ? QObject::tr("Add disc") : QObject::tr("Add polygon")),
-      doc_(doc), b_(std::move(b)) {}
+    : QUndoCommand(b.kind == dem::BlockKind::Disc ? QObject::tr("Add disc")
+                                                  : QObject::tr("Add polygon")),
+      doc_(doc),
+      b_(std::move(b)) {}
 
 void AddBlock::redo() {
   doc_->mutableScene().blocks.push_back(b_);
@@ -28,7 +30,8 @@ void AddBlock::undo() {
   doc_->announce();
 }
 
-AddWall::AddWall(SceneDocument* doc, dem::WallSpec w) : QUndoCommand(QObject::tr("Add wall")), doc_(doc), w_(std::move(w)) {}
+AddWall::AddWall(SceneDocument* doc, dem::WallSpec w)
+    : QUndoCommand(QObject::tr("Add wall")), doc_(doc), w_(std::move(w)) {}
 
 void AddWall::redo() {
   doc_->mutableScene().walls.push_back(w_);
@@ -75,8 +78,10 @@ RemoveItems::RemoveItems(SceneDocument* doc, const QSet<int>& blocks, const QSet
 
 void RemoveItems::redo() {
   dem::Scene& s = doc_->mutableScene();
-  for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it) s.blocks.erase(s.blocks.begin() + it->first);
-  for (auto it = walls_.rbegin(); it != walls_.rend(); ++it) s.walls.erase(s.walls.begin() + it->first);
+  for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it)
+    s.blocks.erase(s.blocks.begin() + it->first);
+  for (auto it = walls_.rbegin(); it != walls_.rend(); ++it)
+    s.walls.erase(s.walls.begin() + it->first);
   doc_->clearSelection();
   doc_->announce();
 }
@@ -90,10 +95,12 @@ void RemoveItems::undo() {
   doc_->setSelection(b, w);
 }
 
-dem::BlockSpec transformed(const dem::BlockSpec& b, dem::Vec2 delta, double angle, dem::Vec2 pivot) {
+dem::BlockSpec transformed(const dem::BlockSpec& b, dem::Vec2 delta, double angle,
+                           dem::Vec2 pivot) {
   dem::BlockSpec out = b;
   if (b.kind == dem::BlockKind::Disc) {
-    out.position = (angle != 0.0 ? dem::rotated({b.position}, pivot, angle)[0] : b.position) + delta;
+    out.position =
+        (angle != 0.0 ? dem::rotated({b.position}, pivot, angle)[0] : b.position) + delta;
     return out;
   }
   out.vertices = angle != 0.0 ? dem::rotated(b.vertices, pivot, angle) : b.vertices;
@@ -119,10 +126,15 @@ dem::WallSpec transformed(const dem::WallSpec& w, dem::Vec2 delta, double angle,
   return out;
 }
 
-TransformItems::TransformItems(SceneDocument* doc, const QSet<int>& blocks, const QSet<int>& walls, dem::Vec2 delta,
-                               double angle, dem::Vec2 pivot, int drag, const dem::Scene* origin)
+TransformItems::TransformItems(SceneDocument* doc, const QSet<int>& blocks, const QSet<int>& walls,
+                               dem::Vec2 delta, double angle, dem::Vec2 pivot, int drag,
+                               const dem::Scene* origin)
     : QUndoCommand(angle != 0.0 ? QObject::tr("Rotate") : QObject::tr("Move")),
-      doc_(doc), delta_(delta), pivot_(pivot), angle_(angle), drag_(drag) {
+      doc_(doc),
+      delta_(delta),
+      pivot_(pivot),
+      angle_(angle),
+      drag_(drag) {
   const dem::Scene& from = origin ? *origin : doc->scene();
   blocks_ = pick(from.blocks, blocks);
   walls_ = pick(from.walls, walls);
@@ -144,7 +156,9 @@ void TransformItems::undo() {
 
 bool TransformItems::mergeWith(const QUndoCommand* other) {
   const auto* o = dynamic_cast<const TransformItems*>(other);
-  if (!o || o->drag_ != drag_ || o->blocks_.size() != blocks_.size() || o->walls_.size() != walls_.size()) return false;
+  if (!o || o->drag_ != drag_ || o->blocks_.size() != blocks_.size() ||
+      o->walls_.size() != walls_.size())
+    return false;
   delta_ = o->delta_, angle_ = o->angle_, pivot_ = o->pivot_;  // totals since the drag began
   return true;
 }

@@ -69,8 +69,8 @@ class RemoveItems : public QUndoCommand {
 // transform since then, applied to the original states.
 class TransformItems : public QUndoCommand {
  public:
-  TransformItems(SceneDocument* doc, const QSet<int>& blocks, const QSet<int>& walls, dem::Vec2 delta,
-                 double angle = 0.0, dem::Vec2 pivot = {}, int drag = 0,
+  TransformItems(SceneDocument* doc, const QSet<int>& blocks, const QSet<int>& walls,
+                 dem::Vec2 delta, double angle = 0.0, dem::Vec2 pivot = {}, int drag = 0,
                  const dem::Scene* origin = nullptr);
   void redo() override;
   void undo() override;

@@ -16,7 +16,8 @@ QPolygonF to_pixels(const std::vector<dem::Vec2>& pts, const Camera& cam) {
   return poly;
 }
 // Adds `w` if the engine accepts it; otherwise says why in the status bar.
-bool push_wall(SceneDocument* doc, dem::WallSpec w, const std::function<void(const QString&)>& status) {
+bool push_wall(SceneDocument* doc, dem::WallSpec w,
+               const std::function<void(const QString&)>& status) {
   dem::Scene check;
   check.materials = doc->scene().materials;
   try {
@@ -36,9 +37,12 @@ dem::WallSpec new_wall(dem::WallKind kind, const DrawDefaults& d) {
 }
 }  // namespace
 
-DiscTool::DiscTool(ToolContext ctx, DrawDefaults* d) : AbstractTool(QObject::tr("Disc"), std::move(ctx)), d_(d) {}
+DiscTool::DiscTool(ToolContext ctx, DrawDefaults* d)
+    : AbstractTool(QObject::tr("Disc"), std::move(ctx)), d_(d) {}
 
-QString DiscTool::hint() const { return QObject::tr("Click the centre and drag the radius (a click alone: the last radius)"); }
+QString DiscTool::hint() const {
+  return QObject::tr("Click the centre and drag the radius (a click alone: the last radius)");
+}
 
 void DiscTool::press(const ToolEvent& e) {
   if (e.button != Qt::LeftButton) return;
@@ -76,9 +80,12 @@ void DiscTool::paint(QPainter& p, const Camera& cam) {
   p.drawEllipse(c, r, r);
 }
 
-SegmentTool::SegmentTool(ToolContext ctx, const DrawDefaults* d) : AbstractTool(QObject::tr("Segment"), std::move(ctx)), d_(d) {}
+SegmentTool::SegmentTool(ToolContext ctx, const DrawDefaults* d)
+    : AbstractTool(QObject::tr("Segment"), std::move(ctx)), d_(d) {}
 
-QString SegmentTool::hint() const { return QObject::tr("Drag from one end of the segment to the other"); }
+QString SegmentTool::hint() const {
+  return QObject::tr("Drag from one end of the segment to the other");
+}
 
 void SegmentTool::press(const ToolEvent& e) {
   if (e.button != Qt::LeftButton) return;
@@ -109,15 +116,24 @@ void SegmentTool::paint(QPainter& p, const Camera& cam) {
 }
 
 PointsTool::PointsTool(ToolContext ctx, const DrawDefaults* d, Shape shape)
-    : AbstractTool(shape == Shape::Polygon ? QObject::tr("Polygon") : shape == Shape::Polyline ? QObject::tr("Polyline") : QObject::tr("Spline"),
+    : AbstractTool(shape == Shape::Polygon    ? QObject::tr("Polygon")
+                   : shape == Shape::Polyline ? QObject::tr("Polyline")
+                                              : QObject::tr("Spline"),
                    std::move(ctx)),
-      d_(d), shape_(shape) {}
+      d_(d),
+      shape_(shape) {}
 
 QString PointsTool::hint() const {
   switch (shape_) {
-    case Shape::Polygon: return QObject::tr("Click the vertices of a convex polygon; double-click or Enter finishes");
-    case Shape::Polyline: return QObject::tr("Click the points; click the first point to close, double-click or Enter to finish open");
-    case Shape::Spline: return QObject::tr("Click the control points; double-click or Enter finishes (ends and max curvature: tool bar)");
+    case Shape::Polygon:
+      return QObject::tr("Click the vertices of a convex polygon; double-click or Enter finishes");
+    case Shape::Polyline:
+      return QObject::tr(
+          "Click the points; click the first point to close, double-click or Enter to finish open");
+    case Shape::Spline:
+      return QObject::tr(
+          "Click the control points; double-click or Enter finishes (ends and max curvature: tool "
+          "bar)");
   }
   return {};
 }
@@ -206,7 +222,8 @@ bool PointsTool::finish(bool closed) {
       ok = true;
     }
   } else {
-    dem::WallSpec w = new_wall(shape_ == Shape::Spline ? dem::WallKind::Spline : dem::WallKind::Polyline, *d_);
+    dem::WallSpec w =
+        new_wall(shape_ == Shape::Spline ? dem::WallKind::Spline : dem::WallKind::Polyline, *d_);
     w.points = points_;
     w.closed = closed;
     if (shape_ == Shape::Spline) w.boundary = d_->boundary, w.max_curvature = d_->max_curvature;
@@ -234,19 +251,25 @@ void PointsTool::paint(QPainter& p, const Camera& cam) {
   } else {
     p.setPen(marks::preview_pen());
     QPolygonF poly = to_pixels(pts, cam);
-    if (shape_ == Shape::Polygon) p.drawPolygon(poly);
-    else p.drawPolyline(poly);
+    if (shape_ == Shape::Polygon)
+      p.drawPolygon(poly);
+    else
+      p.drawPolyline(poly);
   }
   for (const dem::Vec2& q : points_) marks::handle(p, cam.to_pixel(q.x, q.y));
 }
 
-ArcTool::ArcTool(ToolContext ctx, const DrawDefaults* d) : AbstractTool(QObject::tr("Arc"), std::move(ctx)), d_(d) {}
+ArcTool::ArcTool(ToolContext ctx, const DrawDefaults* d)
+    : AbstractTool(QObject::tr("Arc"), std::move(ctx)), d_(d) {}
 
 QString ArcTool::hint() const {
   switch (clicks_.size()) {
-    case 0: return QObject::tr("Click the centre of the arc");
-    case 1: return QObject::tr("Click the start of the arc (sets the radius)");
-    default: return QObject::tr("Click the end of the arc (counter-clockwise from the start)");
+    case 0:
+      return QObject::tr("Click the centre of the arc");
+    case 1:
+      return QObject::tr("Click the start of the arc (sets the radius)");
+    default:
+      return QObject::tr("Click the end of the arc (counter-clockwise from the start)");
   }
 }
 
@@ -274,7 +297,8 @@ void ArcTool::press(const ToolEvent& e) {
     repaint();
     return;
   }
-  if (std::optional<dem::WallSpec> w = preview()) push_wall(doc(), *w, [this](const QString& s) { status(s); });
+  if (std::optional<dem::WallSpec> w = preview())
+    push_wall(doc(), *w, [this](const QString& s) { status(s); });
   clicks_.clear();
   repaint();
 }
@@ -282,7 +306,10 @@ void ArcTool::press(const ToolEvent& e) {
 void ArcTool::move(const ToolEvent& e) {
   cursor_ = e.world;
   if (const std::optional<dem::WallSpec> w = preview())
-    status(QObject::tr("radius %1 m, from %2 to %3 degrees").arg(w->radius, 0, 'g', 5).arg(w->from_deg, 0, 'f', 1).arg(w->to_deg, 0, 'f', 1));
+    status(QObject::tr("radius %1 m, from %2 to %3 degrees")
+               .arg(w->radius, 0, 'g', 5)
+               .arg(w->from_deg, 0, 'f', 1)
+               .arg(w->to_deg, 0, 'f', 1));
   if (!clicks_.empty()) repaint();
 }
 
@@ -306,7 +333,8 @@ void ArcTool::paint(QPainter& p, const Camera& cam) {
   p.drawLine(c, cam.to_pixel(r.x, r.y));
   if (const std::optional<dem::WallSpec> w = preview()) {
     const double rad = w->radius * cam.scale;
-    p.drawArc(QRectF(c.x() - rad, c.y() - rad, 2 * rad, 2 * rad), static_cast<int>(std::lround(w->from_deg * 16)),
+    p.drawArc(QRectF(c.x() - rad, c.y() - rad, 2 * rad, 2 * rad),
+              static_cast<int>(std::lround(w->from_deg * 16)),
               static_cast<int>(std::lround((w->to_deg - w->from_deg) * 16)));
   }
 }

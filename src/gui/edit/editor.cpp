@@ -9,7 +9,8 @@
 
 namespace sand::gui {
 
-Editor::Editor(SceneDocument* doc, SceneView* view, QObject* parent) : QObject(parent), doc_(doc), view_(view) {
+Editor::Editor(SceneDocument* doc, SceneView* view, QObject* parent)
+    : QObject(parent), doc_(doc), view_(view) {
   ToolContext c;
   c.doc = doc;
   c.camera = [this]() -> const Camera& { return view_->camera(); };
@@ -21,7 +22,8 @@ Editor::Editor(SceneDocument* doc, SceneView* view, QObject* parent) : QObject(p
   tools_[ToolId::Disc] = std::make_unique<DiscTool>(c, &defaults_);
   tools_[ToolId::Polygon] = std::make_unique<PointsTool>(c, &defaults_, PointsTool::Shape::Polygon);
   tools_[ToolId::Segment] = std::make_unique<SegmentTool>(c, &defaults_);
-  tools_[ToolId::Polyline] = std::make_unique<PointsTool>(c, &defaults_, PointsTool::Shape::Polyline);
+  tools_[ToolId::Polyline] =
+      std::make_unique<PointsTool>(c, &defaults_, PointsTool::Shape::Polyline);
   tools_[ToolId::Arc] = std::make_unique<ArcTool>(c, &defaults_);
   tools_[ToolId::Spline] = std::make_unique<PointsTool>(c, &defaults_, PointsTool::Shape::Spline);
   connect(doc_, &SceneDocument::changed, this, &Editor::refresh);
@@ -79,7 +81,8 @@ QString Editor::splineSummary() const {
   const dem::WallSpec& spec = doc_->scene().walls[w];
   if (spec.kind != dem::WallKind::Spline) return {};
   for (const WallLine& l : frame_->walls)
-    if (l.id == w) return tr("LWall %1: %2 pieces").arg(w).arg(static_cast<int>(l.points.size()) - 1);
+    if (l.id == w)
+      return tr("LWall %1: %2 pieces").arg(w).arg(static_cast<int>(l.points.size()) - 1);
   return {};
 }
 
@@ -98,11 +101,20 @@ bool Editor::viewMouse(QMouseEvent* e) {
   if (e->type() != QEvent::MouseMove && e->button() != Qt::LeftButton) return false;
   const ToolEvent t = event(e);
   switch (e->type()) {
-    case QEvent::MouseButtonPress: tool()->press(t); break;
-    case QEvent::MouseMove: tool()->move(t); break;
-    case QEvent::MouseButtonRelease: tool()->release(t); break;
-    case QEvent::MouseButtonDblClick: tool()->doubleClick(t); break;
-    default: return false;
+    case QEvent::MouseButtonPress:
+      tool()->press(t);
+      break;
+    case QEvent::MouseMove:
+      tool()->move(t);
+      break;
+    case QEvent::MouseButtonRelease:
+      tool()->release(t);
+      break;
+    case QEvent::MouseButtonDblClick:
+      tool()->doubleClick(t);
+      break;
+    default:
+      return false;
   }
   return true;
 }
@@ -112,12 +124,15 @@ bool Editor::viewKey(QKeyEvent* e) {
   if (tool()->key(e)) return true;
   switch (e->key()) {
     case Qt::Key_Delete:
-    case Qt::Key_Backspace: deleteSelection(); return true;
+    case Qt::Key_Backspace:
+      deleteSelection();
+      return true;
     case Qt::Key_Escape:
       tool()->deactivate();
       doc_->clearSelection();
       return true;
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -130,7 +145,8 @@ void Editor::viewPaint(QPainter& p, const Camera& cam) {
       const dem::Box v = cam.visible();
       p.setPen(QPen(QColor(0, 0, 0, 60), 1.5));
       for (double x = std::floor(v.lo.x / h) * h; x <= v.hi.x; x += h)
-        for (double y = std::floor(v.lo.y / h) * h; y <= v.hi.y; y += h) p.drawPoint(cam.to_pixel(x, y));
+        for (double y = std::floor(v.lo.y / h) * h; y <= v.hi.y; y += h)
+          p.drawPoint(cam.to_pixel(x, y));
     }
   }
   p.setBrush(Qt::NoBrush);
@@ -164,9 +180,9 @@ void Editor::viewPaint(QPainter& p, const Camera& cam) {
         QPolygonF ctrl;
         for (const dem::Vec2& q : w.points) ctrl << cam.to_pixel(q.x, q.y);
         p.drawPolyline(ctrl);
-        const QPointF at = ctrl.isEmpty() ? QPointF() : ctrl.back();
+        const QPointF at = ctrl.isEmpty() ? QPointF() : ctrl[ctrl.size() / 2];
         p.setPen(QColor(20, 60, 140));
-        p.drawText(at + QPointF(8, -8), tr("%1 pieces").arg(l.points.size() - 1));
+        p.drawText(at + QPointF(10, -12), tr("LWall: %1 pieces").arg(l.points.size() - 1));
       }
       for (const dem::Vec2& h : wall_handles(w)) marks::handle(p, cam.to_pixel(h.x, h.y));
       p.setBrush(Qt::NoBrush);

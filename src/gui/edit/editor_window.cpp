@@ -29,7 +29,8 @@
 
 namespace sand::gui {
 
-EditorUi::EditorUi(QMainWindow* window, Session* session, SceneView* view, const QString& scripts_dir)
+EditorUi::EditorUi(QMainWindow* window, Session* session, SceneView* view,
+                   const QString& scripts_dir)
     : QObject(window), w_(window), session_(session), view_(view), scripts_dir_(scripts_dir) {
   doc_ = new SceneDocument(this);
   doc_->setScriptsDir(scripts_dir);
@@ -55,9 +56,13 @@ QAction* EditorUi::toolAction(ToolId id) const {
   return nullptr;
 }
 
-bool EditorUi::isEditing() const { return editor_->isActive(); }
+bool EditorUi::isEditing() const {
+  return editor_->isActive();
+}
 
-void EditorUi::message(const QString& m) { w_->statusBar()->showMessage(m, 8000); }
+void EditorUi::message(const QString& m) {
+  w_->statusBar()->showMessage(m, 8000);
+}
 
 void EditorUi::updateTitle() {
   if (!isEditing()) return;
@@ -83,7 +88,8 @@ void EditorUi::createDocks() {
   s->setObjectName(QStringLiteral("script-dock"));
   s->setWidget(script_);
   w_->addDockWidget(Qt::BottomDockWidgetArea, s);
-  if (auto* plot = w_->findChild<QDockWidget*>(QStringLiteral("plot-dock"))) w_->tabifyDockWidget(plot, s);
+  if (auto* plot = w_->findChild<QDockWidget*>(QStringLiteral("plot-dock")))
+    w_->tabifyDockWidget(plot, s);
   connect(script_, &ScriptDock::runningChanged, this, [this](bool on) {
     view_->setEnabled(!on);  // no edits while a script works on a copy of the scene
     run_scene_->setEnabled(!on);
@@ -145,7 +151,8 @@ void EditorUi::createActions() {
   run_scene_->setShortcut(QKeySequence(tr("Ctrl+Return")));
   connect(run_scene_, &QAction::triggered, this, &EditorUi::runScene);
   if (run) {
-    run->insertActions(run->actions().isEmpty() ? nullptr : run->actions().front(), {run_scene_, edit_});
+    run->insertActions(run->actions().isEmpty() ? nullptr : run->actions().front(),
+                       {run_scene_, edit_});
     run->insertSeparator(run->actions()[2]);
   }
 
@@ -158,10 +165,14 @@ void EditorUi::createActions() {
     ToolId id;
     QString name, key;
   };
-  const T list[] = {{ToolId::Select, tr("Select"), QStringLiteral("S")},   {ToolId::Rotate, tr("Rotate"), QStringLiteral("R")},
-                    {ToolId::Disc, tr("Disc"), QStringLiteral("D")},       {ToolId::Polygon, tr("Polygon"), QStringLiteral("P")},
-                    {ToolId::Segment, tr("Segment"), QStringLiteral("G")}, {ToolId::Polyline, tr("Polyline"), QStringLiteral("L")},
-                    {ToolId::Arc, tr("Arc"), QStringLiteral("A")},         {ToolId::Spline, tr("Spline"), QStringLiteral("W")}};
+  const T list[] = {{ToolId::Select, tr("Select"), QStringLiteral("S")},
+                    {ToolId::Rotate, tr("Rotate"), QStringLiteral("R")},
+                    {ToolId::Disc, tr("Disc"), QStringLiteral("D")},
+                    {ToolId::Polygon, tr("Polygon"), QStringLiteral("P")},
+                    {ToolId::Segment, tr("Segment"), QStringLiteral("G")},
+                    {ToolId::Polyline, tr("Polyline"), QStringLiteral("L")},
+                    {ToolId::Arc, tr("Arc"), QStringLiteral("A")},
+                    {ToolId::Spline, tr("Spline"), QStringLiteral("W")}};
   for (const T& t : list) {
     QAction* a = tools_->addAction(t.name);
     a->setCheckable(true);
@@ -189,26 +200,33 @@ void EditorUi::createActions() {
     editor_->snapOptions().grid = on;
     view_->update();
   });
-  connect(vertices, &QAction::toggled, this, [this](bool on) { editor_->snapOptions().vertices = on; });
+  connect(vertices, &QAction::toggled, this,
+          [this](bool on) { editor_->snapOptions().vertices = on; });
   for (QAction* a : {grid, vertices}) tools_menu->addAction(a), bar->addAction(a);
   // New splines: ends and max curvature.
   auto* ends = new QComboBox;
   ends->addItems({tr("natural ends"), tr("clamped ends")});
-  ends->setToolTip(tr("End conditions of new spline walls (clamped: the start/end tangent angles)"));
-  auto* a0 = new QDoubleSpinBox, *a1 = new QDoubleSpinBox, *kappa = new QDoubleSpinBox;
-  for (QDoubleSpinBox* s : {a0, a1}) s->setRange(-360, 360), s->setSuffix(QStringLiteral("°")), s->setEnabled(false);
+  ends->setToolTip(
+      tr("End conditions of new spline walls (clamped: the start/end tangent angles)"));
+  auto *a0 = new QDoubleSpinBox, *a1 = new QDoubleSpinBox, *kappa = new QDoubleSpinBox;
+  for (QDoubleSpinBox* s : {a0, a1})
+    s->setRange(-360, 360), s->setSuffix(QStringLiteral("°")), s->setEnabled(false);
   a0->setToolTip(tr("Clamped start tangent angle (degrees)"));
   a1->setToolTip(tr("Clamped end tangent angle (degrees)"));
-  kappa->setRange(0.01, 3.0), kappa->setSingleStep(0.05), kappa->setDecimals(3), kappa->setValue(0.25);
+  kappa->setRange(0.01, 3.0), kappa->setSingleStep(0.05), kappa->setDecimals(3),
+      kappa->setValue(0.25);
   kappa->setPrefix(tr("max_curvature "));
   kappa->setToolTip(tr("Radians a spline piece may turn (the thesis's 0.25)"));
   connect(ends, qOverload<int>(&QComboBox::currentIndexChanged), this, [this, a0, a1](int k) {
     editor_->drawDefaults().boundary.natural = k == 0;
     a0->setEnabled(k == 1), a1->setEnabled(k == 1);
   });
-  connect(a0, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) { editor_->drawDefaults().boundary.start_angle_deg = v; });
-  connect(a1, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) { editor_->drawDefaults().boundary.end_angle_deg = v; });
-  connect(kappa, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) { editor_->drawDefaults().max_curvature = v; });
+  connect(a0, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          [this](double v) { editor_->drawDefaults().boundary.start_angle_deg = v; });
+  connect(a1, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          [this](double v) { editor_->drawDefaults().boundary.end_angle_deg = v; });
+  connect(kappa, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          [this](double v) { editor_->drawDefaults().max_curvature = v; });
   auto* options = w_->addToolBar(tr("Spline options"));
   options->setObjectName(QStringLiteral("spline-toolbar"));
   options->addWidget(new QLabel(tr(" New splines: ")));
@@ -216,15 +234,20 @@ void EditorUi::createActions() {
 
   // Scripts shipped under scripts/.
   QMenu* scripts = w_->menuBar()->addMenu(tr("&Scripts"));
-  const QStringList names = scripts_dir_.isEmpty() ? QStringList() : QDir(scripts_dir_).entryList({QStringLiteral("*.lua")}, QDir::Files, QDir::Name);
+  const QStringList names =
+      scripts_dir_.isEmpty()
+          ? QStringList()
+          : QDir(scripts_dir_).entryList({QStringLiteral("*.lua")}, QDir::Files, QDir::Name);
   for (const QString& n : names)
     scripts->addAction(n, this, [this, p = QDir(scripts_dir_).absoluteFilePath(n)] {
       script_->openScript(p);
-      if (auto* d = w_->findChild<QDockWidget*>(QStringLiteral("script-dock"))) d->show(), d->raise();
+      if (auto* d = w_->findChild<QDockWidget*>(QStringLiteral("script-dock")))
+        d->show(), d->raise();
     });
   if (names.isEmpty()) scripts->addAction(tr("(no scripts folder found)"))->setEnabled(false);
   scripts->addSeparator();
-  scripts->addAction(tr("Run the script on the scene"), QKeySequence(tr("Ctrl+Shift+Return")), script_, &ScriptDock::run);
+  scripts->addAction(tr("Run the script on the scene"), QKeySequence(tr("Ctrl+Shift+Return")),
+                     script_, &ScriptDock::run);
   scripts->addAction(tr("Stop the script"), script_, &ScriptDock::stop);
 }
 
@@ -235,14 +258,18 @@ bool EditorUi::openFile(const QString& path) {
   bool self_driving = false;
   if (doc_->load(path, &error, &self_driving)) {
     editScene();
-    message(tr("Opened %1 for editing: %2 blocks, %3 walls").arg(doc_->displayName()).arg(doc_->scene().blocks.size()).arg(doc_->scene().walls.size()));
+    message(tr("Opened %1 for editing: %2 blocks, %3 walls")
+                .arg(doc_->displayName())
+                .arg(doc_->scene().blocks.size())
+                .arg(doc_->scene().walls.size()));
     return true;
   }
   if (self_driving) {
     showRun();
     return false;  // the viewer runs it
   }
-  auto* box = new QMessageBox(QMessageBox::Warning, QStringLiteral("sand"), error, QMessageBox::Ok, w_);
+  auto* box =
+      new QMessageBox(QMessageBox::Warning, QStringLiteral("sand"), error, QMessageBox::Ok, w_);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
   message(error);
@@ -262,7 +289,9 @@ bool EditorUi::save() {
 
 bool EditorUi::saveAs(const QString& given) {
   QString path = given;
-  if (path.isEmpty()) path = QFileDialog::getSaveFileName(w_, tr("Save the scene as a Lua script"), doc_->path(), tr("Lua scene (*.lua)"));
+  if (path.isEmpty())
+    path = QFileDialog::getSaveFileName(w_, tr("Save the scene as a Lua script"), doc_->path(),
+                                        tr("Lua scene (*.lua)"));
   if (path.isEmpty()) return false;
   if (!path.endsWith(QLatin1String(".lua"), Qt::CaseInsensitive)) path += QStringLiteral(".lua");
   QString error;
@@ -284,31 +313,41 @@ bool EditorUi::maybeClose() {
   if (!doc_->isModified()) return true;
   const QByteArray answer = qgetenv("SAND_UNSAVED");
   QMessageBox::StandardButton b;
-  if (answer == "save") b = QMessageBox::Save;
-  else if (answer == "discard") b = QMessageBox::Discard;
+  if (answer == "save")
+    b = QMessageBox::Save;
+  else if (answer == "discard")
+    b = QMessageBox::Discard;
   else
-    b = QMessageBox::question(w_, QStringLiteral("sand"), tr("%1 has unsaved changes. Save them?").arg(doc_->displayName()),
-                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    b = QMessageBox::question(w_, QStringLiteral("sand"),
+                              tr("%1 has unsaved changes. Save them?").arg(doc_->displayName()),
+                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                              QMessageBox::Save);
   if (b == QMessageBox::Cancel) return false;
   if (b == QMessageBox::Save) return save();
   return true;
 }
 
-void EditorUi::closed() { autosave_->discard(); }
+void EditorUi::closed() {
+  autosave_->discard();
+}
 
 void EditorUi::runScene() {
   auto copy = std::make_shared<const dem::Scene>(doc_->scene());
   try {
     copy->validate();
   } catch (const dem::SceneError& e) {
-    QMessageBox::warning(w_, QStringLiteral("sand"), tr("The scene cannot run: %1 (key '%2')").arg(QString::fromStdString(e.what()), QString::fromStdString(e.key)));
+    QMessageBox::warning(w_, QStringLiteral("sand"),
+                         tr("The scene cannot run: %1 (key '%2')")
+                             .arg(QString::fromStdString(e.what()), QString::fromStdString(e.key)));
     return;
   }
-  if (copy->blocks.empty() && copy->walls.empty()) return message(tr("Nothing to run: draw walls and discs first"));
+  if (copy->blocks.empty() && copy->walls.empty())
+    return message(tr("Nothing to run: draw walls and discs first"));
   showRun();
   session_->open(copy, doc_->displayName());
   session_->run();
-  message(tr("Running a copy of %1; Run > Edit the scene goes back to editing").arg(doc_->displayName()));
+  message(tr("Running a copy of %1; Run > Edit the scene goes back to editing")
+              .arg(doc_->displayName()));
 }
 
 void EditorUi::editScene() {
@@ -330,13 +369,17 @@ void EditorUi::offerRecovery() {
   const Autosave::Orphan& o = list.front();  // the newest
   const QByteArray answer = qgetenv("SAND_RECOVER");
   bool yes;
-  if (answer == "yes") yes = true;
-  else if (answer == "no") yes = false;
+  if (answer == "yes")
+    yes = true;
+  else if (answer == "no")
+    yes = false;
   else
-    yes = QMessageBox::question(w_, QStringLiteral("sand"),
-                                tr("sand did not close cleanly last time. Recover the unsaved scene%1?")
-                                    .arg(o.original.isEmpty() ? QString() : tr(" (%1)").arg(QFileInfo(o.original).fileName())),
-                                QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+    yes = QMessageBox::question(
+              w_, QStringLiteral("sand"),
+              tr("sand did not close cleanly last time. Recover the unsaved scene%1?")
+                  .arg(o.original.isEmpty() ? QString()
+                                            : tr(" (%1)").arg(QFileInfo(o.original).fileName())),
+              QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
   if (!yes) {
     for (const Autosave::Orphan& x : list) Autosave::remove(x);
     return;
@@ -346,7 +389,9 @@ void EditorUi::offerRecovery() {
   for (int k = 1; k < list.size(); ++k) Autosave::remove(list[k]);
   editScene();
   autosave_->saveNow();  // the recovered work is this session's now
-  message(tr("Recovered the unsaved scene: %1 blocks, %2 walls (save it to keep it)").arg(doc_->scene().blocks.size()).arg(doc_->scene().walls.size()));
+  message(tr("Recovered the unsaved scene: %1 blocks, %2 walls (save it to keep it)")
+              .arg(doc_->scene().blocks.size())
+              .arg(doc_->scene().walls.size()));
 }
 
 }  // namespace sand::gui

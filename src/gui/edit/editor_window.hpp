@@ -54,9 +54,9 @@ class EditorUi : public QObject {
   void closed();  // a clean close: the autosave goes
 
  public slots:
-  void runScene();   // the run takes a copy of the scene and starts
-  void editScene();  // back to the document (the run pauses)
-  void showRun();    // the view shows the session's frames (a scene opened in the viewer)
+  void runScene();       // the run takes a copy of the scene and starts
+  void editScene();      // back to the document (the run pauses)
+  void showRun();        // the view shows the session's frames (a scene opened in the viewer)
   void offerRecovery();  // autosaves of crashed sessions: offered ($SAND_RECOVER = yes|no)
 
  private:

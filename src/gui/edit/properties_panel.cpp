@@ -19,7 +19,9 @@
 
 namespace sand::gui {
 
-QString exact(double v) { return QString::fromStdString(sand::lua::lua_number(v)); }
+QString exact(double v) {
+  return QString::fromStdString(sand::lua::lua_number(v));
+}
 
 bool parse_number(const QString& s, double& out) {
   bool ok = false;
@@ -38,7 +40,8 @@ QString points_text(const std::vector<dem::Vec2>& pts) {
 bool parse_points(const QString& text, std::vector<dem::Vec2>& out) {
   out.clear();
   for (const QString& line : text.split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
-    const QStringList xy = line.split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts);
+    const QStringList xy =
+        line.split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts);
     dem::Vec2 p;
     if (xy.size() != 2 || !parse_number(xy[0], p.x) || !parse_number(xy[1], p.y)) return false;
     out.push_back(p);
@@ -81,7 +84,9 @@ QWidget* PropertiesPanel::field(const QString& label) const {
   return nullptr;
 }
 
-QString PropertiesPanel::error() const { return error_->text(); }
+QString PropertiesPanel::error() const {
+  return error_->text();
+}
 
 void PropertiesPanel::rebuild() {
   while (form_->rowCount() > 0) form_->removeRow(0);
@@ -89,11 +94,17 @@ void PropertiesPanel::rebuild() {
   fields_.clear();
   pieces_ = nullptr;
   error_->clear();
-  const int nb = static_cast<int>(doc_->selectedBlocks().size()), nw = static_cast<int>(doc_->selectedWalls().size());
+  const int nb = static_cast<int>(doc_->selectedBlocks().size()),
+            nw = static_cast<int>(doc_->selectedWalls().size());
   if (nb + nw == 0) {
-    title_->setText(tr("Nothing selected. Select a block or a wall to edit it; the Materials and Settings tabs edit the scene."));
+    title_->setText(
+        tr("Nothing selected. Select a block or a wall to edit it; the Materials and Settings tabs "
+           "edit the scene."));
   } else if (nb + nw > 1) {
-    title_->setText(tr("%1 blocks and %2 walls selected: drag to move, Rotate tool to turn, Delete to remove.").arg(nb).arg(nw));
+    title_->setText(
+        tr("%1 blocks and %2 walls selected: drag to move, Rotate tool to turn, Delete to remove.")
+            .arg(nb)
+            .arg(nw));
   } else if (nb == 1) {
     addBlockFields(*doc_->selectedBlocks().begin());
   } else {
@@ -109,7 +120,8 @@ void PropertiesPanel::update() {
   updating_ = false;
 }
 
-QWidget* PropertiesPanel::addLine(const QString& label, std::function<QString()> get, std::function<void(const QString&)> set) {
+QWidget* PropertiesPanel::addLine(const QString& label, std::function<QString()> get,
+                                  std::function<void(const QString&)> set) {
   auto* e = new QLineEdit;
   form_->addRow(label, e);
   fields_.emplace_back(label, e);
@@ -122,7 +134,8 @@ QWidget* PropertiesPanel::addLine(const QString& label, std::function<QString()>
   return e;
 }
 
-void PropertiesPanel::commitBlock(int i, const std::function<bool(dem::BlockSpec&)>& change, const QString& what) {
+void PropertiesPanel::commitBlock(int i, const std::function<bool(dem::BlockSpec&)>& change,
+                                  const QString& what) {
   dem::BlockSpec b = doc_->scene().blocks.at(i);
   if (!change(b)) return void(error_->setText(tr("%1: not a valid value").arg(what)));
   if (b.kind == dem::BlockKind::Polygon) {
@@ -134,13 +147,16 @@ void PropertiesPanel::commitBlock(int i, const std::function<bool(dem::BlockSpec
   try {
     check.add_block(b);
   } catch (const dem::SceneError& e) {
-    return void(error_->setText(tr("%1 (%2)").arg(QString::fromStdString(e.what()), QString::fromStdString(e.key))));
+    return void(error_->setText(
+        tr("%1 (%2)").arg(QString::fromStdString(e.what()), QString::fromStdString(e.key))));
   }
   error_->clear();
-  if (!same_block(b, doc_->scene().blocks.at(i))) doc_->undoStack()->push(new ChangeBlock(doc_, i, b, tr("Change block %1").arg(what)));
+  if (!same_block(b, doc_->scene().blocks.at(i)))
+    doc_->undoStack()->push(new ChangeBlock(doc_, i, b, tr("Change block %1").arg(what)));
 }
 
-void PropertiesPanel::commitWall(int i, const std::function<bool(dem::WallSpec&)>& change, const QString& what) {
+void PropertiesPanel::commitWall(int i, const std::function<bool(dem::WallSpec&)>& change,
+                                 const QString& what) {
   dem::WallSpec w = doc_->scene().walls.at(i);
   if (!change(w)) return void(error_->setText(tr("%1: not a valid value").arg(what)));
   dem::Scene check;
@@ -148,21 +164,25 @@ void PropertiesPanel::commitWall(int i, const std::function<bool(dem::WallSpec&)
   try {
     check.add_wall(w);
   } catch (const dem::SceneError& e) {
-    return void(error_->setText(tr("%1 (%2)").arg(QString::fromStdString(e.what()), QString::fromStdString(e.key))));
+    return void(error_->setText(
+        tr("%1 (%2)").arg(QString::fromStdString(e.what()), QString::fromStdString(e.key))));
   }
   error_->clear();
-  if (!same_wall(w, doc_->scene().walls.at(i))) doc_->undoStack()->push(new ChangeWall(doc_, i, w, tr("Change wall %1").arg(what)));
+  if (!same_wall(w, doc_->scene().walls.at(i)))
+    doc_->undoStack()->push(new ChangeWall(doc_, i, w, tr("Change wall %1").arg(what)));
 }
 
 void PropertiesPanel::addBlockFields(int i) {
   const dem::BlockSpec& b0 = doc_->scene().blocks.at(i);
   const bool disc = b0.kind == dem::BlockKind::Disc;
-  title_->setText(disc ? tr("Disc %1").arg(i) : tr("Polygon %1 (%2 vertices)").arg(i).arg(b0.vertices.size()));
+  title_->setText(disc ? tr("Disc %1").arg(i)
+                       : tr("Polygon %1 (%2 vertices)").arg(i).arg(b0.vertices.size()));
   auto num = [this, i](const QString& label, double dem::BlockSpec::*m) {
     addLine(
         label, [this, i, m] { return exact(doc_->scene().blocks.at(i).*m); },
         [this, i, m, label](const QString& t) {
-          commitBlock(i, [&](dem::BlockSpec& b) { return parse_number(t, b.*m); }, label);
+          commitBlock(
+              i, [&](dem::BlockSpec& b) { return parse_number(t, b.*m); }, label);
         });
   };
   auto vec = [this, i](const QString& label, dem::Vec2 dem::BlockSpec::*m, bool x) {
@@ -178,8 +198,10 @@ void PropertiesPanel::addBlockFields(int i) {
               [&](dem::BlockSpec& b) {
                 double v = 0;
                 if (!parse_number(t, v)) return false;
-                if (b.kind == dem::BlockKind::Polygon && m == &dem::BlockSpec::position) {  // moves the vertices
-                  const dem::Vec2 d = x ? dem::Vec2{v - b.position.x, 0} : dem::Vec2{0, v - b.position.y};
+                if (b.kind == dem::BlockKind::Polygon &&
+                    m == &dem::BlockSpec::position) {  // moves the vertices
+                  const dem::Vec2 d =
+                      x ? dem::Vec2{v - b.position.x, 0} : dem::Vec2{0, v - b.position.y};
                   for (dem::Vec2& p : b.vertices) p += d;
                   return true;
                 }
@@ -193,12 +215,15 @@ void PropertiesPanel::addBlockFields(int i) {
   vec(tr("y (m)"), &dem::BlockSpec::position, false);
   if (disc) num(tr("radius (m)"), &dem::BlockSpec::radius);
   auto* mat = new QComboBox;
-  for (const dem::Material& m : doc_->scene().materials) mat->addItem(QString::fromStdString(m.name));
+  for (const dem::Material& m : doc_->scene().materials)
+    mat->addItem(QString::fromStdString(m.name));
   form_->addRow(tr("material"), mat);
   fields_.emplace_back(tr("material"), mat);
-  updaters_.push_back([this, i, mat] { mat->setCurrentIndex(doc_->scene().blocks.at(i).material); });
+  updaters_.push_back(
+      [this, i, mat] { mat->setCurrentIndex(doc_->scene().blocks.at(i).material); });
   connect(mat, qOverload<int>(&QComboBox::activated), this, [this, i](int m) {
-    commitBlock(i, [m](dem::BlockSpec& b) { return b.material = m, true; }, tr("material"));
+    commitBlock(
+        i, [m](dem::BlockSpec& b) { return b.material = m, true; }, tr("material"));
   });
   vec(tr("vx (m/s)"), &dem::BlockSpec::velocity, true);
   vec(tr("vy (m/s)"), &dem::BlockSpec::velocity, false);
@@ -227,7 +252,10 @@ void PropertiesPanel::addWallFields(int i) {
   auto wallnum = [this, i](const QString& label, double dem::WallSpec::*m) {
     addLine(
         label, [this, i, m] { return exact(doc_->scene().walls.at(i).*m); },
-        [this, i, m, label](const QString& t) { commitWall(i, [&](dem::WallSpec& w) { return parse_number(t, w.*m); }, label); });
+        [this, i, m, label](const QString& t) {
+          commitWall(
+              i, [&](dem::WallSpec& w) { return parse_number(t, w.*m); }, label);
+        });
   };
   auto wallvec = [this, i](const QString& label, dem::Vec2 dem::WallSpec::*m, bool x) {
     addLine(
@@ -237,7 +265,8 @@ void PropertiesPanel::addWallFields(int i) {
           return exact(x ? v.x : v.y);
         },
         [this, i, m, x, label](const QString& t) {
-          commitWall(i, [&](dem::WallSpec& w) { return parse_number(t, x ? (w.*m).x : (w.*m).y); }, label);
+          commitWall(
+              i, [&](dem::WallSpec& w) { return parse_number(t, x ? (w.*m).x : (w.*m).y); }, label);
         });
   };
   if (w0.kind == dem::WallKind::Arc) {
@@ -247,7 +276,9 @@ void PropertiesPanel::addWallFields(int i) {
     wallnum(tr("from (deg)"), &dem::WallSpec::from_deg);
     wallnum(tr("to (deg)"), &dem::WallSpec::to_deg);
   } else {
-    const QString label = w0.kind == dem::WallKind::Spline ? tr("control points") : w0.kind == dem::WallKind::Segment ? tr("end points") : tr("points");
+    const QString label = w0.kind == dem::WallKind::Spline    ? tr("control points")
+                          : w0.kind == dem::WallKind::Segment ? tr("end points")
+                                                              : tr("points");
     auto* pts = new QPlainTextEdit;
     pts->setToolTip(tr("One point per line: x, y (m). Applied when the field loses focus."));
     pts->setMinimumHeight(90);
@@ -267,7 +298,9 @@ void PropertiesPanel::addWallFields(int i) {
     auto* filter = new Filter;
     filter->setParent(pts);
     filter->f = [this, i, pts] {
-      commitWall(i, [&](dem::WallSpec& w) { return parse_points(pts->toPlainText(), w.points); }, tr("points"));
+      commitWall(
+          i, [&](dem::WallSpec& w) { return parse_points(pts->toPlainText(), w.points); },
+          tr("points"));
     };
     pts->installEventFilter(filter);
   }
@@ -275,9 +308,11 @@ void PropertiesPanel::addWallFields(int i) {
     auto* closed = new QCheckBox(tr("closed (a polygon wall)"));
     form_->addRow(QString(), closed);
     fields_.emplace_back(tr("closed"), closed);
-    updaters_.push_back([this, i, closed] { closed->setChecked(doc_->scene().walls.at(i).closed); });
+    updaters_.push_back(
+        [this, i, closed] { closed->setChecked(doc_->scene().walls.at(i).closed); });
     connect(closed, &QCheckBox::clicked, this, [this, i](bool on) {
-      commitWall(i, [on](dem::WallSpec& w) { return w.closed = on, true; }, tr("closed"));
+      commitWall(
+          i, [on](dem::WallSpec& w) { return w.closed = on, true; }, tr("closed"));
     });
   }
   if (w0.kind == dem::WallKind::Spline) {
@@ -285,9 +320,12 @@ void PropertiesPanel::addWallFields(int i) {
     ends->addItems({tr("natural"), tr("clamped")});
     form_->addRow(tr("ends"), ends);
     fields_.emplace_back(tr("ends"), ends);
-    updaters_.push_back([this, i, ends] { ends->setCurrentIndex(doc_->scene().walls.at(i).boundary.natural ? 0 : 1); });
+    updaters_.push_back([this, i, ends] {
+      ends->setCurrentIndex(doc_->scene().walls.at(i).boundary.natural ? 0 : 1);
+    });
     connect(ends, qOverload<int>(&QComboBox::activated), this, [this, i](int k) {
-      commitWall(i, [k](dem::WallSpec& w) { return w.boundary.natural = k == 0, true; }, tr("ends"));
+      commitWall(
+          i, [k](dem::WallSpec& w) { return w.boundary.natural = k == 0, true; }, tr("ends"));
     });
     auto angle = [this, i](const QString& label, bool start) {
       addLine(
@@ -297,7 +335,13 @@ void PropertiesPanel::addWallFields(int i) {
             return exact(start ? b.start_angle_deg : b.end_angle_deg);
           },
           [this, i, start, label](const QString& t) {
-            commitWall(i, [&](dem::WallSpec& w) { return parse_number(t, start ? w.boundary.start_angle_deg : w.boundary.end_angle_deg); }, label);
+            commitWall(
+                i,
+                [&](dem::WallSpec& w) {
+                  return parse_number(
+                      t, start ? w.boundary.start_angle_deg : w.boundary.end_angle_deg);
+                },
+                label);
           });
     };
     angle(tr("start angle (deg)"), true);
@@ -307,12 +351,14 @@ void PropertiesPanel::addWallFields(int i) {
     form_->addRow(tr("pieces"), pieces_);
   }
   auto* mat = new QComboBox;
-  for (const dem::Material& m : doc_->scene().materials) mat->addItem(QString::fromStdString(m.name));
+  for (const dem::Material& m : doc_->scene().materials)
+    mat->addItem(QString::fromStdString(m.name));
   form_->addRow(tr("material"), mat);
   fields_.emplace_back(tr("material"), mat);
   updaters_.push_back([this, i, mat] { mat->setCurrentIndex(doc_->scene().walls.at(i).material); });
   connect(mat, qOverload<int>(&QComboBox::activated), this, [this, i](int m) {
-    commitWall(i, [m](dem::WallSpec& w) { return w.material = m, true; }, tr("material"));
+    commitWall(
+        i, [m](dem::WallSpec& w) { return w.material = m, true; }, tr("material"));
   });
   wallvec(tr("velocity x (m/s)"), &dem::WallSpec::velocity, true);
   wallvec(tr("velocity y (m/s)"), &dem::WallSpec::velocity, false);

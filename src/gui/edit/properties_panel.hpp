@@ -32,7 +32,8 @@ class PropertiesPanel : public QWidget {
   void addWallFields(int i);
   void commitBlock(int i, const std::function<bool(dem::BlockSpec&)>& change, const QString& what);
   void commitWall(int i, const std::function<bool(dem::WallSpec&)>& change, const QString& what);
-  QWidget* addLine(const QString& label, std::function<QString()> get, std::function<void(const QString&)> set);
+  QWidget* addLine(const QString& label, std::function<QString()> get,
+                   std::function<void(const QString&)> set);
 
   SceneDocument* doc_;
   Editor* editor_;

@@ -18,7 +18,8 @@ dem::Scene default_scene() {
 }
 
 SceneDocument::SceneDocument(QObject* parent) : QObject(parent), scene_(default_scene()) {
-  connect(&stack_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+  connect(&stack_, &QUndoStack::cleanChanged, this,
+          [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
 QString SceneDocument::displayName() const {
@@ -48,7 +49,10 @@ bool SceneDocument::load(const QString& path, QString* error, bool* self_driving
     const sand::lua::ScriptResult r = sand::lua::run_file(path.toStdString(), o);
     if (r.kind != sand::lua::ScriptResult::Kind::Scene || r.ran || r.stopped_at_cap || !r.scene) {
       if (self_driving) *self_driving = r.ran || r.stopped_at_cap || r.simulation != nullptr;
-      if (error) *error = tr("%1 does not return a scene (it runs a simulation itself): it opens in the viewer").arg(path);
+      if (error)
+        *error =
+            tr("%1 does not return a scene (it runs a simulation itself): it opens in the viewer")
+                .arg(path);
       return false;
     }
     reset(*r.scene, QFileInfo(path).absoluteFilePath());
@@ -61,8 +65,10 @@ bool SceneDocument::load(const QString& path, QString* error, bool* self_driving
 
 bool SceneDocument::save(const QString& path, QString* error) {
   QSaveFile f(path);
-  const std::string text = sand::lua::write_scene_lua(scene_, QFileInfo(path).fileName().toStdString());
-  if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
+  const std::string text =
+      sand::lua::write_scene_lua(scene_, QFileInfo(path).fileName().toStdString());
+  if (!f.open(QIODevice::WriteOnly) ||
+      f.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
       !f.commit()) {
     if (error) *error = tr("Could not write %1: %2").arg(path, f.errorString());
     return false;
@@ -88,8 +94,10 @@ void SceneDocument::announce() {
   ++serial_;
   const int nb = static_cast<int>(scene_.blocks.size()), nw = static_cast<int>(scene_.walls.size());
   QSet<int> b, w;
-  for (int i : sel_blocks_) if (i < nb) b.insert(i);
-  for (int i : sel_walls_) if (i < nw) w.insert(i);
+  for (int i : sel_blocks_)
+    if (i < nb) b.insert(i);
+  for (int i : sel_walls_)
+    if (i < nw) w.insert(i);
   emit changed();
   setSelection(b, w);
 }

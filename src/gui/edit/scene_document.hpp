@@ -24,7 +24,7 @@ class SceneDocument : public QObject {
   QString path() const { return path_; }
   QString displayName() const;
   bool isModified() const { return !stack_.isClean(); }
-  quint64 serial() const { return serial_; }  // changes whenever the scene changes
+  quint64 serial() const { return serial_; }              // changes whenever the scene changes
   quint64 documentSerial() const { return doc_serial_; }  // changes when another scene is loaded
 
   // A new document (empty scene with one default material), replacing this one's content.
@@ -50,11 +50,11 @@ class SceneDocument : public QObject {
   void announce();  // after any change by a command: selection pruned, changed() emitted
 
  signals:
-  void changed();           // the scene changed
+  void changed();  // the scene changed
   void selectionChanged();
   void modifiedChanged(bool modified);
   void pathChanged(const QString& path);
-  void loaded();            // another scene was loaded (the view refits)
+  void loaded();  // another scene was loaded (the view refits)
 
  private:
   dem::Scene scene_;

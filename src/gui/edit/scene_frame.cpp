@@ -12,7 +12,8 @@ dem::WallPieces compile_scene_walls(const dem::Scene& scene) {
   // length for the search (irrelevant to the drawn line) to the largest.
   double r_min = std::numeric_limits<double>::infinity(), r_max = 0.0;
   for (const dem::BlockSpec& b : scene.blocks)
-    if (std::isfinite(b.radius) && b.radius > 0) r_min = std::min(r_min, b.radius), r_max = std::max(r_max, b.radius);
+    if (std::isfinite(b.radius) && b.radius > 0)
+      r_min = std::min(r_min, b.radius), r_max = std::max(r_max, b.radius);
   if (!std::isfinite(r_min)) r_min = 0.0, r_max = 0.05;
   return dem::compile_walls(scene.walls, std::max(4.0 * r_max, 1e-3), r_min);
 }
@@ -24,7 +25,9 @@ FramePtr scene_frame(const dem::Scene& scene, std::uint64_t serial, std::uint64_
   f->dt = scene.settings.dt;
   for (const dem::Material& m : scene.materials) f->material_names.push_back(m.name);
   const std::size_t n = scene.blocks.size();
-  for (auto* v : {&f->x, &f->y, &f->angle, &f->radius, &f->vx, &f->vy, &f->x0, &f->y0, &f->fx, &f->fy}) v->resize(n);
+  for (auto* v :
+       {&f->x, &f->y, &f->angle, &f->radius, &f->vx, &f->vy, &f->x0, &f->y0, &f->fx, &f->fy})
+    v->resize(n);
   f->material.resize(n), f->kind.resize(n), f->id.resize(n);
   constexpr double inf = std::numeric_limits<double>::infinity();
   dem::Box box{{inf, inf}, {-inf, -inf}};

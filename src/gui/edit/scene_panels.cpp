@@ -18,19 +18,28 @@
 namespace sand::gui {
 
 namespace {
-const QStringList kColumns = {QStringLiteral("name"), QStringLiteral("density"), QStringLiteral("kn"),
-                              QStringLiteral("kt"), QStringLiteral("friction"), QStringLiteral("restitution"),
-                              QStringLiteral("rolling"), QStringLiteral("cohesion")};
+const QStringList kColumns = {QStringLiteral("name"),     QStringLiteral("density"),
+                              QStringLiteral("kn"),       QStringLiteral("kt"),
+                              QStringLiteral("friction"), QStringLiteral("restitution"),
+                              QStringLiteral("rolling"),  QStringLiteral("cohesion")};
 double* field(dem::Material& m, int c) {
   switch (c) {
-    case 1: return &m.density;
-    case 2: return &m.kn;
-    case 3: return &m.kt;
-    case 4: return &m.friction;
-    case 5: return &m.restitution;
-    case 6: return &m.rolling;
-    case 7: return &m.cohesion;
-    default: return nullptr;
+    case 1:
+      return &m.density;
+    case 2:
+      return &m.kn;
+    case 3:
+      return &m.kt;
+    case 4:
+      return &m.friction;
+    case 5:
+      return &m.restitution;
+    case 6:
+      return &m.rolling;
+    case 7:
+      return &m.cohesion;
+    default:
+      return nullptr;
   }
 }
 QLabel* error_label() {
@@ -63,7 +72,9 @@ MaterialsPanel::MaterialsPanel(SceneDocument* doc, QWidget* parent) : QWidget(pa
   refresh();
 }
 
-QString MaterialsPanel::error() const { return error_->text(); }
+QString MaterialsPanel::error() const {
+  return error_->text();
+}
 
 void MaterialsPanel::refresh() {
   updating_ = true;
@@ -104,11 +115,13 @@ void MaterialsPanel::cellEdited(int row, int column) {
     dem::Material probe = m;
     check.add_material(probe);
   } catch (const dem::SceneError& e) {
-    error_->setText(tr("%1 (key '%2')").arg(QString::fromStdString(e.what()), QString::fromStdString(e.key)));
+    error_->setText(
+        tr("%1 (key '%2')").arg(QString::fromStdString(e.what()), QString::fromStdString(e.key)));
     return refresh();
   }
   error_->clear();
-  doc_->undoStack()->push(new ChangeMaterial(doc_, row, m, tr("Change material %1").arg(kColumns[column])));
+  doc_->undoStack()->push(
+      new ChangeMaterial(doc_, row, m, tr("Change material %1").arg(kColumns[column])));
 }
 
 SettingsPanel::SettingsPanel(SceneDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
@@ -118,7 +131,8 @@ SettingsPanel::SettingsPanel(SceneDocument* doc, QWidget* parent) : QWidget(pare
   gx_ = new QLineEdit, gy_ = new QLineEdit, dt_ = new QLineEdit, dt_safety_ = new QLineEdit;
   thickness_ = new QLineEdit, damping_value_ = new QLineEdit;
   damping_ = new QComboBox, search_ = new QComboBox;
-  damping_->addItems({QStringLiteral("none"), QStringLiteral("local"), QStringLiteral("viscous"), QStringLiteral("adaptive")});
+  damping_->addItems({QStringLiteral("none"), QStringLiteral("local"), QStringLiteral("viscous"),
+                      QStringLiteral("adaptive")});
   search_->addItems({QStringLiteral("nbs"), QStringLiteral("all_pairs"), QStringLiteral("grid")});
   dt_->setPlaceholderText(tr("automatic: dt_safety x critical step"));
   f->addRow(tr("gravity x (m/s2)"), gx_);
@@ -137,12 +151,15 @@ SettingsPanel::SettingsPanel(SceneDocument* doc, QWidget* parent) : QWidget(pare
   v->addStretch(1);
   for (QLineEdit* e : {gx_, gy_, dt_, dt_safety_, thickness_, damping_value_})
     connect(e, &QLineEdit::editingFinished, this, &SettingsPanel::commit);
-  for (QComboBox* c : {damping_, search_}) connect(c, qOverload<int>(&QComboBox::activated), this, &SettingsPanel::commit);
+  for (QComboBox* c : {damping_, search_})
+    connect(c, qOverload<int>(&QComboBox::activated), this, &SettingsPanel::commit);
   connect(doc_, &SceneDocument::changed, this, &SettingsPanel::refresh);
   refresh();
 }
 
-QString SettingsPanel::error() const { return error_->text(); }
+QString SettingsPanel::error() const {
+  return error_->text();
+}
 
 void SettingsPanel::refresh() {
   updating_ = true;
@@ -160,15 +177,18 @@ void SettingsPanel::refresh() {
   const dem::Scene& sc = doc_->scene();
   QStringList fx;
   if (s.gravity.x != 0 || s.gravity.y != 0) fx << tr("gravity");
-  if (s.damping != dem::DampingKind::None) fx << tr("%1 damping").arg(QString::fromStdString(dem::to_string(s.damping)));
+  if (s.damping != dem::DampingKind::None)
+    fx << tr("%1 damping").arg(QString::fromStdString(dem::to_string(s.damping)));
   bool rolling = false, cohesion = false, moving = false, timed = false;
   for (const dem::Material& m : sc.materials) rolling |= m.rolling > 0, cohesion |= m.cohesion > 0;
-  for (const dem::WallSpec& w : sc.walls) moving |= !(w.velocity == dem::Vec2{}), timed |= std::isfinite(w.remove_at);
+  for (const dem::WallSpec& w : sc.walls)
+    moving |= !(w.velocity == dem::Vec2{}), timed |= std::isfinite(w.remove_at);
   if (rolling) fx << tr("rolling resistance");
   if (cohesion) fx << tr("cohesion");
   if (moving) fx << tr("moving walls");
   if (timed) fx << tr("timed wall removal");
-  effects_->setText(tr("Effects (from the scene's content): %1").arg(fx.isEmpty() ? tr("none") : fx.join(QStringLiteral(", "))));
+  effects_->setText(tr("Effects (from the scene's content): %1")
+                        .arg(fx.isEmpty() ? tr("none") : fx.join(QStringLiteral(", "))));
   updating_ = false;
 }
 
@@ -181,14 +201,22 @@ void SettingsPanel::commit() {
     return false;
   };
   if (!num(gx_, s.gravity.x, tr("gravity x")) || !num(gy_, s.gravity.y, tr("gravity y"))) return;
-  if (dt_->text().trimmed().isEmpty()) s.dt = 0.0;
-  else if (!num(dt_, s.dt, QStringLiteral("dt"))) return;
-  if (!num(dt_safety_, s.dt_safety, QStringLiteral("dt_safety")) || !num(thickness_, s.thickness, tr("thickness"))) return;
+  if (dt_->text().trimmed().isEmpty())
+    s.dt = 0.0;
+  else if (!num(dt_, s.dt, QStringLiteral("dt")))
+    return;
+  if (!num(dt_safety_, s.dt_safety, QStringLiteral("dt_safety")) ||
+      !num(thickness_, s.thickness, tr("thickness")))
+    return;
   const auto kind = static_cast<dem::DampingKind>(damping_->currentIndex());
   if (kind != s.damping) {  // a new kind starts from its usual parameter
     s.damping = kind;
-    s.damping_value = kind == dem::DampingKind::Local ? 0.7 : kind == dem::DampingKind::Adaptive ? 0.5 : kind == dem::DampingKind::Viscous ? 1.0 : 0.0;
-  } else if (kind != dem::DampingKind::None && !num(damping_value_, s.damping_value, tr("damping parameter"))) {
+    s.damping_value = kind == dem::DampingKind::Local      ? 0.7
+                      : kind == dem::DampingKind::Adaptive ? 0.5
+                      : kind == dem::DampingKind::Viscous  ? 1.0
+                                                           : 0.0;
+  } else if (kind != dem::DampingKind::None &&
+             !num(damping_value_, s.damping_value, tr("damping parameter"))) {
     return;
   }
   s.search = static_cast<dem::SearchMethod>(search_->currentIndex());
@@ -197,7 +225,8 @@ void SettingsPanel::commit() {
   try {
     check.validate();
   } catch (const dem::SceneError& e) {
-    error_->setText(tr("%1 (key '%2')").arg(QString::fromStdString(e.what()), QString::fromStdString(e.key)));
+    error_->setText(
+        tr("%1 (key '%2')").arg(QString::fromStdString(e.what()), QString::fromStdString(e.key)));
     return refresh();
   }
   error_->clear();

@@ -7,8 +7,8 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QPushButton>
 #include <QPointer>
+#include <QPushButton>
 #include <QSaveFile>
 #include <QSplitter>
 #include <QVBoxLayout>
@@ -29,7 +29,8 @@ ScriptDock::ScriptDock(SceneDocument* doc, QWidget* parent) : QWidget(parent), d
   auto* save = new QPushButton(tr("Save..."));
   run_ = new QPushButton(tr("Run on scene"));
   stop_ = new QPushButton(tr("Stop"));
-  run_->setToolTip(tr("Run the script with the global `scene` bound to the scene being edited (one undo step)"));
+  run_->setToolTip(
+      tr("Run the script with the global `scene` bound to the scene being edited (one undo step)"));
   stop_->setEnabled(false);
   bar->addWidget(name_, 1);
   for (QPushButton* b : {open, save, run_, stop_}) bar->addWidget(b);
@@ -49,15 +50,18 @@ ScriptDock::ScriptDock(SceneDocument* doc, QWidget* parent) : QWidget(parent), d
   connect(run_, &QPushButton::clicked, this, &ScriptDock::run);
   connect(stop_, &QPushButton::clicked, this, &ScriptDock::stop);
   connect(open, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open a Lua script"), scripts_dir_, tr("Lua (*.lua)"));
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open a Lua script"), scripts_dir_,
+                                                   tr("Lua (*.lua)"));
     if (!p.isEmpty()) openScript(p);
   });
   connect(save, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save the script"), path_, tr("Lua (*.lua)"));
+    const QString p =
+        QFileDialog::getSaveFileName(this, tr("Save the script"), path_, tr("Lua (*.lua)"));
     if (!p.isEmpty()) saveScript(p);
   });
   setScript(QStringLiteral("-- A generation script: `scene` is the scene being edited.\n"
-                           "sand.generate { scene = scene, region = {0, 0, 0.2, 0.1}, radius = 0.005, layout = \"regular\" }\n"),
+                           "sand.generate { scene = scene, region = {0, 0, 0.2, 0.1}, radius = "
+                           "0.005, layout = \"regular\" }\n"),
             tr("untitled-script.lua"));
 }
 
@@ -96,8 +100,11 @@ bool ScriptDock::saveScript(const QString& path) {
 }
 
 void ScriptDock::print(const QString& line, bool error) {
-  if (error) console_->appendHtml(QStringLiteral("<span style='color:#b00020'>%1</span>").arg(line.toHtmlEscaped()));
-  else console_->appendPlainText(line);
+  if (error)
+    console_->appendHtml(
+        QStringLiteral("<span style='color:#b00020'>%1</span>").arg(line.toHtmlEscaped()));
+  else
+    console_->appendPlainText(line);
 }
 
 void ScriptDock::run() {
@@ -120,7 +127,12 @@ void ScriptDock::run() {
   QPointer<ScriptDock> self(this);
   o.print = [self](const std::string& s) {
     const QString line = QString::fromStdString(s);
-    QMetaObject::invokeMethod(QCoreApplication::instance(), [self, line] { if (self) self->print(line); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        QCoreApplication::instance(),
+        [self, line] {
+          if (self) self->print(line);
+        },
+        Qt::QueuedConnection);
   };
   thread_ = std::thread([self, scene, code, chunk, o] {
     bool ok = true;
@@ -129,12 +141,16 @@ void ScriptDock::run() {
     try {
       sand::lua::run_on_scene(code, chunk, *scene, o);
     } catch (const sand::lua::ScriptError& e) {
-      ok = false, error = QString::fromStdString(e.what()), line = e.line, file = QString::fromStdString(e.file);
+      ok = false, error = QString::fromStdString(e.what()), line = e.line,
+      file = QString::fromStdString(e.file);
     } catch (const std::exception& e) {
       ok = false, error = QString::fromStdString(e.what());
     }
     QMetaObject::invokeMethod(
-        QCoreApplication::instance(), [self, ok, error, line, file, scene] { if (self) self->done(ok, error, line, file, scene); },
+        QCoreApplication::instance(),
+        [self, ok, error, line, file, scene] {
+          if (self) self->done(ok, error, line, file, scene);
+        },
         Qt::QueuedConnection);
   });
 }
@@ -143,21 +159,25 @@ void ScriptDock::stop() {
   if (running_) cancel_ = true;
 }
 
-void ScriptDock::done(bool ok, const QString& error, int line, const QString& file, std::shared_ptr<dem::Scene> result) {
+void ScriptDock::done(bool ok, const QString& error, int line, const QString& file,
+                      std::shared_ptr<dem::Scene> result) {
   running_ = false;
   run_->setEnabled(true);
   stop_->setEnabled(false);
   if (ok) {
-    const int added = static_cast<int>(result->blocks.size()) - static_cast<int>(doc_->scene().blocks.size());
+    const int added =
+        static_cast<int>(result->blocks.size()) - static_cast<int>(doc_->scene().blocks.size());
     if (!dem::scene_difference(*result, doc_->scene()).empty()) {
-      doc_->undoStack()->push(new ReplaceScene(doc_, std::move(*result), tr("Run %1").arg(name_->text())));
+      doc_->undoStack()->push(
+          new ReplaceScene(doc_, std::move(*result), tr("Run %1").arg(name_->text())));
       print(tr("-- done: %1 blocks added (one undo step)").arg(added));
     } else {
       print(tr("-- done: the scene is unchanged"));
     }
   } else {
     print(error, true);
-    if (line > 0 && (file == chunk_ || QFileInfo(file).fileName() == QFileInfo(chunk_).fileName())) editor_->setErrorLine(line);
+    if (line > 0 && (file == chunk_ || QFileInfo(file).fileName() == QFileInfo(chunk_).fileName()))
+      editor_->setErrorLine(line);
   }
   emit runningChanged(false);
   emit finished(ok);

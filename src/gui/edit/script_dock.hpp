@@ -47,7 +47,8 @@ class ScriptDock : public QWidget {
   void finished(bool ok);
 
  private:
-  void done(bool ok, const QString& error, int line, const QString& file, std::shared_ptr<dem::Scene> result);
+  void done(bool ok, const QString& error, int line, const QString& file,
+            std::shared_ptr<dem::Scene> result);
   void print(const QString& line, bool error = false);
 
   SceneDocument* doc_;

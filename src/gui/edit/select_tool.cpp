@@ -89,7 +89,9 @@ void pick(const ToolContext& c, dem::Vec2 p, int& block, int& wall) {
 SelectTool::SelectTool(ToolContext ctx) : AbstractTool(QObject::tr("Select"), std::move(ctx)) {}
 
 QString SelectTool::hint() const {
-  return QObject::tr("Click or drag a box to select (Shift adds); drag the selection to move it, a handle to reshape; Delete removes");
+  return QObject::tr(
+      "Click or drag a box to select (Shift adds); drag the selection to move it, a handle to "
+      "reshape; Delete removes");
 }
 
 void SelectTool::press(const ToolEvent& e) {
@@ -115,10 +117,15 @@ void SelectTool::press(const ToolEvent& e) {
     if (!add) doc()->clearSelection();
     return;
   }
-  const bool selected = b >= 0 ? doc()->selectedBlocks().contains(b) : doc()->selectedWalls().contains(w);
+  const bool selected =
+      b >= 0 ? doc()->selectedBlocks().contains(b) : doc()->selectedWalls().contains(w);
   if (!selected) {
-    QSet<int> bs = add ? doc()->selectedBlocks() : QSet<int>{}, ws = add ? doc()->selectedWalls() : QSet<int>{};
-    if (b >= 0) bs.insert(b); else ws.insert(w);
+    QSet<int> bs = add ? doc()->selectedBlocks() : QSet<int>{},
+              ws = add ? doc()->selectedWalls() : QSet<int>{};
+    if (b >= 0)
+      bs.insert(b);
+    else
+      ws.insert(w);
     doc()->setSelection(bs, ws);
   }
   mode_ = Mode::Move;
@@ -128,11 +135,15 @@ void SelectTool::press(const ToolEvent& e) {
 void SelectTool::move(const ToolEvent& e) {
   if (mode_ == Mode::None) return;
   now_raw_ = e.raw;
-  if (!moved_ && (ctx().camera().to_pixel(e.raw.x, e.raw.y) - ctx().camera().to_pixel(start_raw_.x, start_raw_.y)).manhattanLength() < 3)
+  if (!moved_ && (ctx().camera().to_pixel(e.raw.x, e.raw.y) -
+                  ctx().camera().to_pixel(start_raw_.x, start_raw_.y))
+                         .manhattanLength() < 3)
     return;
   moved_ = true;
   if (mode_ == Mode::Move) {
-    doc()->undoStack()->push(new TransformItems(doc(), doc()->selectedBlocks(), doc()->selectedWalls(), e.world - start_, 0.0, {}, drag_, &origin_));
+    doc()->undoStack()->push(new TransformItems(doc(), doc()->selectedBlocks(),
+                                                doc()->selectedWalls(), e.world - start_, 0.0, {},
+                                                drag_, &origin_));
   } else if (mode_ == Mode::Handle) {
     const dem::WallSpec& w = doc()->scene().walls[handle_wall_];
     dem::WallSpec moved = with_handle_moved(w, handle_, e.world);
@@ -144,7 +155,8 @@ void SelectTool::move(const ToolEvent& e) {
       status(QString::fromStdString(err.what()));
       return;
     }
-    doc()->undoStack()->push(new ChangeWall(doc(), handle_wall_, std::move(moved), QObject::tr("Move wall point"), drag_));
+    doc()->undoStack()->push(new ChangeWall(doc(), handle_wall_, std::move(moved),
+                                            QObject::tr("Move wall point"), drag_));
   }
   repaint();
 }
@@ -152,7 +164,8 @@ void SelectTool::move(const ToolEvent& e) {
 void SelectTool::release(const ToolEvent& e) {
   if (mode_ == Mode::Band && moved_) {
     const dem::Vec2 a = start_raw_, b = e.raw;
-    const dem::Box box{{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
+    const dem::Box box{{std::min(a.x, b.x), std::min(a.y, b.y)},
+                       {std::max(a.x, b.x), std::max(a.y, b.y)}};
     QSet<int> bs = (e.modifiers & Qt::ShiftModifier) ? doc()->selectedBlocks() : QSet<int>{};
     QSet<int> ws = (e.modifiers & Qt::ShiftModifier) ? doc()->selectedWalls() : QSet<int>{};
     const dem::Scene& s = doc()->scene();
@@ -169,13 +182,16 @@ void SelectTool::release(const ToolEvent& e) {
   repaint();
 }
 
-void SelectTool::deactivate() { mode_ = Mode::None; }
+void SelectTool::deactivate() {
+  mode_ = Mode::None;
+}
 
 void SelectTool::paint(QPainter& p, const Camera& cam) {
   if (mode_ == Mode::Band && moved_) {
     p.setPen(marks::preview_pen());
     p.setBrush(QColor(20, 110, 200, 30));
-    p.drawRect(QRectF(cam.to_pixel(start_raw_.x, start_raw_.y), cam.to_pixel(now_raw_.x, now_raw_.y)));
+    p.drawRect(
+        QRectF(cam.to_pixel(start_raw_.x, start_raw_.y), cam.to_pixel(now_raw_.x, now_raw_.y)));
   }
 }
 
@@ -206,7 +222,9 @@ void RotateTool::move(const ToolEvent& e) {
   a = std::remainder(a, 2 * M_PI);
   if (e.modifiers & Qt::ShiftModifier) a = std::round(a / (M_PI / 12)) * (M_PI / 12);
   angle_ = a;
-  doc()->undoStack()->push(new TransformItems(doc(), doc()->selectedBlocks(), doc()->selectedWalls(), {}, angle_, *pivot_, drag_, &origin_));
+  doc()->undoStack()->push(new TransformItems(doc(), doc()->selectedBlocks(),
+                                              doc()->selectedWalls(), {}, angle_, *pivot_, drag_,
+                                              &origin_));
   status(QObject::tr("Rotate by %1 degrees").arg(angle_ * 180.0 / M_PI, 0, 'f', 1));
   repaint();
 }

@@ -12,8 +12,8 @@ namespace sand::gui {
 struct SnapOptions {
   bool grid = false;
   bool vertices = true;
-  double grid_step = 0.0;    // m; 0: automatic (a round number ~ 20 pixels at the zoom)
-  double pixels = 8.0;       // vertex capture radius (pixels)
+  double grid_step = 0.0;  // m; 0: automatic (a round number ~ 20 pixels at the zoom)
+  double pixels = 8.0;     // vertex capture radius (pixels)
 };
 
 // The grid spacing in use (m).

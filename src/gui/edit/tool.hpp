@@ -15,8 +15,8 @@
 namespace sand::gui {
 
 struct ToolEvent {
-  dem::Vec2 world;    // m, snapped
-  dem::Vec2 raw;      // m, under the cursor
+  dem::Vec2 world;  // m, snapped
+  dem::Vec2 raw;    // m, under the cursor
   QPointF pixel;
   Qt::MouseButton button = Qt::NoButton;
   Qt::KeyboardModifiers modifiers;
@@ -46,14 +46,18 @@ class AbstractTool {
   virtual bool key(QKeyEvent*) { return false; }  // true: handled
   virtual void paint(QPainter&, const Camera&) {}
   virtual void activate() {}
-  virtual void deactivate() {}  // drops anything half drawn
+  virtual void deactivate() {}                 // drops anything half drawn
   virtual QString hint() const { return {}; }  // what to do next (status bar)
 
  protected:
   SceneDocument* doc() const { return ctx_.doc; }
   const ToolContext& ctx() const { return ctx_; }
-  void repaint() const { if (ctx_.repaint) ctx_.repaint(); }
-  void status(const QString& s) const { if (ctx_.status) ctx_.status(s); }
+  void repaint() const {
+    if (ctx_.repaint) ctx_.repaint();
+  }
+  void status(const QString& s) const {
+    if (ctx_.status) ctx_.status(s);
+  }
 
  private:
   QString name_;
