@@ -135,7 +135,13 @@ int main(int argc, char** argv) {
     QTimer::singleShot(0, w.editor()->scriptDock(), &sand::gui::ScriptDock::run);
   }
 #endif
-  if (!args.isEmpty() && cli.isSet(start))
-    QTimer::singleShot(0, w.session(), &sand::gui::Session::run);
+  if (!args.isEmpty() && cli.isSet(start)) {
+#if SAND_HAVE_LUA
+    if (w.editor() && w.editor()->isEditing())  // a scene opened for editing: run a copy
+      QTimer::singleShot(0, w.editor(), &sand::gui::EditorUi::runScene);
+    else
+#endif
+      QTimer::singleShot(0, w.session(), &sand::gui::Session::run);
+  }
   return QApplication::exec();
 }

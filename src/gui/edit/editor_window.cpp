@@ -91,7 +91,9 @@ void EditorUi::createDocks() {
   if (auto* plot = w_->findChild<QDockWidget*>(QStringLiteral("plot-dock")))
     w_->tabifyDockWidget(plot, s);
   connect(script_, &ScriptDock::runningChanged, this, [this](bool on) {
-    view_->setEnabled(!on);  // no edits while a script works on a copy of the scene
+    // No edits while a script works on a copy of the scene (its result would replace them).
+    for (QWidget* x : std::initializer_list<QWidget*>{view_, props_, materials_, settings_})
+      x->setEnabled(!on);
     run_scene_->setEnabled(!on);
   });
   if (QMenu* view = w_->findChild<QMenu*>(QStringLiteral("menu-view"))) {

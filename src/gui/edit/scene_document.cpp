@@ -45,14 +45,17 @@ bool SceneDocument::load(const QString& path, QString* error, bool* self_driving
   sand::lua::ScriptOptions o;
   o.scripts_dir = scripts_dir_.toStdString();
   o.steps_left = [](const dem::Simulation&) -> std::uint64_t { return 0; };  // never step
+  o.print = [](const std::string&) {};  // a self-driving script prints when the viewer runs it
   try {
     const sand::lua::ScriptResult r = sand::lua::run_file(path.toStdString(), o);
     if (r.kind != sand::lua::ScriptResult::Kind::Scene || r.ran || r.stopped_at_cap || !r.scene) {
-      if (self_driving) *self_driving = r.ran || r.stopped_at_cap || r.simulation != nullptr;
+      const bool runs = r.ran || r.stopped_at_cap || r.simulation != nullptr;
+      if (self_driving) *self_driving = runs;
       if (error)
         *error =
-            tr("%1 does not return a scene (it runs a simulation itself): it opens in the viewer")
-                .arg(path);
+            runs
+                ? tr("%1 runs a simulation itself: it opens in the viewer").arg(path)
+                : tr("%1 does not return a scene: end it with `return scene` to edit it").arg(path);
       return false;
     }
     reset(*r.scene, QFileInfo(path).absoluteFilePath());
