@@ -254,7 +254,7 @@ void SceneView::keyPressEvent(QKeyEvent* e) {
 
 void SceneView::contextMenuEvent(QContextMenuEvent* e) {
   QMenu menu(this);
-  if (frame_) {
+  if (frame_ && !input_) {  // the run's blocks and walls (while editing, the editor's keys act)
     const dem::Vec2 w = cam_.to_world(e->pos());
     const int b = pick_block(*frame_, w, pickTolerance());
     const int wall = b < 0 ? pick_wall(*frame_, w, pickTolerance()) : -1;

@@ -9,17 +9,23 @@
 #include <QComboBox>
 #include <QDir>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <cmath>
 
 #include "code_editor.hpp"
 #include "commands.hpp"
 #include "editor.hpp"
+#include "editor_window.hpp"
+#include "gui_scenes.hpp"
+#include "main_window.hpp"
 #include "model/polygon_spec.hpp"
 #include "model/scene_compare.hpp"
 #include "model/wall_pieces.hpp"
@@ -31,6 +37,7 @@
 #include "scene_writer.hpp"
 #include "script_dock.hpp"
 #include "script_runner.hpp"
+#include "session.hpp"
 
 using namespace sand::gui;
 
@@ -428,6 +435,56 @@ class TestEditor : public QObject {
     QVERIFY(dock.console()->toPlainText().contains(QStringLiteral("colour")));
     QVERIFY(b.doc.scene().blocks.empty());  // all or nothing
     QCOMPARE(b.undo().count(), 0);
+  }
+
+  void the_run_takes_a_copy_and_editing_comes_back() {
+    MainWindow w;
+    w.resize(1000, 700);
+    w.show();
+    EditorUi* ui = w.editor();
+    SceneDocument* doc = ui->document();
+    QVERIFY(ui->isEditing());
+    dem::Scene s = default_scene();
+    dem::WallSpec floor;
+    floor.points = {{-1, 0}, {1, 0}};
+    s.add_wall(floor);
+    dem::BlockSpec d;
+    d.position = {0, 0.5}, d.radius = 0.05;
+    s.add_block(d);
+    doc->reset(s, QString());
+    ui->runScene();
+    QVERIFY(!ui->isEditing());
+    Session& run = *w.session();
+    QVERIFY(guitest::wait_frame(run, [](const Frame& f) { return f.step > 200 && f.y[0] < 0.45; }));
+    // The document is untouched by the run; an edit goes back to it and leaves the run alone.
+    QCOMPARE(doc->scene().blocks[0].position.y, 0.5);
+    doc->undoStack()->push(new TransformItems(doc, {0}, {}, {0.3, 0}));
+    QVERIFY(ui->isEditing());
+    QTRY_VERIFY_WITH_TIMEOUT(!run.running(), 10000);  // paused
+    QVERIFY(run.latest()->x[0] == 0.0);
+    QCOMPARE(w.view()->frame()->x[0], 0.3);  // the view shows the document
+  }
+
+  void closing_asks_about_unsaved_work() {
+    MainWindow w;
+    w.show();
+    SceneDocument* doc = w.editor()->document();
+    dem::BlockSpec d;
+    d.position = {0, 0}, d.radius = 0.01;
+    doc->undoStack()->push(new AddBlock(doc, d));
+    QVERIFY(doc->isModified());
+    bool asked = false;
+    QTimer::singleShot(200, [&asked] {  // answer the question: Cancel
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box) return;
+      asked = box->text().contains(QStringLiteral("unsaved"));
+      box->button(QMessageBox::Cancel)->click();
+    });
+    QVERIFY(!w.close());  // cancelled: the window stays, the work too
+    QVERIFY(asked);
+    QVERIFY(doc->isModified() && doc->scene().blocks.size() == 1);
+    doc->undoStack()->undo();  // back at the saved state: no question
+    QVERIFY(w.close());
   }
 
   void the_shipped_generation_scripts_add_blocks() {

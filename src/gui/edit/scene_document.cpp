@@ -101,8 +101,8 @@ void SceneDocument::announce() {
     if (i < nb) b.insert(i);
   for (int i : sel_walls_)
     if (i < nw) w.insert(i);
+  setSelection(b, w);  // first: listeners of changed() may read the selected items
   emit changed();
-  setSelection(b, w);
 }
 
 }  // namespace sand::gui
