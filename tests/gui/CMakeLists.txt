@@ -26,7 +26,8 @@ set_tests_properties(test_gui_no_display PROPERTIES LABELS unit TIMEOUT 60)
 # after a SIGKILLed `sand`.
 if(TARGET sand_lua)
   sand_gui_test(test_gui_editor)
-  target_compile_definitions(test_gui_editor PRIVATE SAND_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+  target_compile_definitions(test_gui_editor PRIVATE SAND_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+                             SAND_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   sand_gui_test(test_gui_autosave)
   target_compile_definitions(test_gui_autosave PRIVATE SAND_EXE="$<TARGET_FILE:sand>")
   add_dependencies(test_gui_autosave sand)

@@ -395,6 +395,20 @@ class TestEditor : public QObject {
     QCOMPARE(other.path(), QFileInfo(path).absoluteFilePath());
   }
 
+  void the_scene_an_example_builds_opens_untitled() {
+    SceneDocument doc;
+    QString error;
+    bool self_driving = false;
+    const QString example = QStringLiteral(SAND_EXAMPLES_DIR "/spline_channel.lua");
+    QVERIFY(!doc.load(example, &error, &self_driving));  // it runs itself: not for editing as is
+    QVERIFY(self_driving);
+    QVERIFY2(doc.loadBuiltScene(example, &error), qPrintable(error));
+    QCOMPARE(doc.scene().walls.size(), std::size_t(3));
+    QCOMPARE(doc.scene().walls[0].kind, dem::WallKind::Spline);
+    QVERIFY(doc.scene().blocks.size() > 300);
+    QVERIFY(doc.path().isEmpty() && !doc.isModified());
+  }
+
   void a_script_run_is_one_undo_step() {
     Bench b;
     ScriptDock dock(&b.doc);

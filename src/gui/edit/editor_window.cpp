@@ -116,8 +116,26 @@ void EditorUi::createActions() {
   auto* save_as = new QAction(tr("Save &As..."), this);
   save_as->setShortcut(QKeySequence::SaveAs);
   connect(save_as, &QAction::triggered, this, [this] { saveAs(); });
+  auto* built = new QAction(tr("Edit the scene a &script builds..."), this);
+  built->setToolTip(
+      tr("A self-driving script (an example) runs up to its first sim:run; its scene opens as a "
+         "new, untitled document"));
+  connect(built, &QAction::triggered, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(w_, tr("Edit the scene a script builds"),
+                                                   QString(), tr("Lua (*.lua)"));
+    if (p.isEmpty() || !maybeClose()) return;
+    QString error;
+    if (!doc_->loadBuiltScene(p, &error))
+      return void(QMessageBox::warning(w_, QStringLiteral("sand"), error));
+    editScene();
+    message(tr("The scene %1 builds: %2 blocks, %3 walls (untitled: Save As to keep it)")
+                .arg(QFileInfo(p).fileName())
+                .arg(doc_->scene().blocks.size())
+                .arg(doc_->scene().walls.size()));
+  });
   if (file) {
     file->insertAction(first, fresh);
+    file->insertAction(first, built);
     QAction* after_recent = file->actions().size() > 3 ? file->actions()[3] : nullptr;
     file->insertAction(after_recent, save);
     file->insertAction(after_recent, save_as);

@@ -66,6 +66,25 @@ bool SceneDocument::load(const QString& path, QString* error, bool* self_driving
   }
 }
 
+bool SceneDocument::loadBuiltScene(const QString& path, QString* error) {
+  sand::lua::ScriptOptions o;
+  o.scripts_dir = scripts_dir_.toStdString();
+  o.steps_left = [](const dem::Simulation&) -> std::uint64_t { return 0; };
+  o.print = [](const std::string&) {};
+  try {
+    const sand::lua::ScriptResult r = sand::lua::run_file(path.toStdString(), o);
+    if (!r.scene) {
+      if (error) *error = tr("%1 builds no scene").arg(path);
+      return false;
+    }
+    reset(*r.scene, QString());
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
 bool SceneDocument::save(const QString& path, QString* error) {
   QSaveFile f(path);
   const std::string text =

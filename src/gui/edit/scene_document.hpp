@@ -32,6 +32,9 @@ class SceneDocument : public QObject {
   // Loads a scene script; false (and `error` says why: FILE:LINE: message) if it cannot be
   // edited (a script error, or a script that runs a simulation itself: `self_driving`).
   bool load(const QString& path, QString* error, bool* self_driving = nullptr);
+  // The scene a self-driving script has built when it first calls sim:run (an example's set-up),
+  // as a new untitled document: saving it never overwrites the script.
+  bool loadBuiltScene(const QString& path, QString* error);
   // Writes the scene as a Lua script (atomically: a crash never leaves a half-written file).
   bool save(const QString& path, QString* error);
   void setScriptsDir(const QString& dir) { scripts_dir_ = dir; }  // for `require` in scenes
