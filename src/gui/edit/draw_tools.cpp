@@ -192,7 +192,7 @@ std::vector<dem::Vec2> PointsTool::withCursor() const {
 std::vector<dem::Vec2> PointsTool::previewLine() const {
   dem::Scene s = doc()->scene();
   dem::WallSpec w = new_wall(dem::WallKind::Spline, *d_);
-  w.points = points_.size() >= 2 ? points_ : withCursor();
+  w.points = withCursor();  // the cursor is the next control point
   w.boundary = d_->boundary, w.max_curvature = d_->max_curvature;
   s.walls = {w};
   try {

@@ -63,7 +63,8 @@ class PointsTool : public AbstractTool {
   void paint(QPainter&, const Camera&) override;
   void deactivate() override { points_.clear(); }
   QString hint() const override;
-  // The spline being placed as the engine would cut it: its drawn line (pieces + 1 points).
+  // The spline being placed (the cursor as its next point) as the engine would cut it: its
+  // drawn line (pieces + 1 points).
   std::vector<dem::Vec2> previewLine() const;
   int pointCount() const { return static_cast<int>(points_.size()); }
   bool finish(bool closed = false);  // false: not enough points or not a valid shape
