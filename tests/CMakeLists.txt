@@ -54,3 +54,8 @@ foreach(name test_long_runs test_impacts)
 endforeach()
 add_test(NAME test_long_runs_long COMMAND test_long_runs "[long]")
 set_tests_properties(test_long_runs_long PROPERTIES LABELS long TIMEOUT 3600)
+# Scene -> Lua writer (the workbench's Save): round trips through the loader and sand-run.
+sand_lua_test(test_scene_writer unit)
+target_compile_definitions(test_scene_writer PRIVATE SAND_RUN="$<TARGET_FILE:sand-run>"
+                           SAND_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(test_scene_writer sand-run)

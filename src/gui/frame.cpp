@@ -1,6 +1,8 @@
 // Capturing frames: copies of the block arrays, contacts as links, alive walls, run figures.
 #include "frame.hpp"
 
+#include "geometry/polygon.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,6 +20,22 @@ std::shared_ptr<const PolygonShapes> polygon_shapes(const dem::Simulation& sim) 
   for (const auto& outline : *shapes)
     if (!outline.empty()) return shapes;
   return nullptr;
+}
+
+std::shared_ptr<const PolygonShapes> polygon_shapes(const dem::Scene& scene) {
+  auto shapes = std::make_shared<PolygonShapes>(scene.blocks.size());
+  bool any = false;
+  for (std::size_t k = 0; k < scene.blocks.size(); ++k) {
+    const dem::BlockSpec& b = scene.blocks[k];
+    dem::ConvexPolygon poly;
+    std::string why;
+    if (b.kind != dem::BlockKind::Polygon || !dem::make_convex_polygon(b.vertices, b.angle, poly, why))
+      continue;
+    (*shapes)[k] = std::move(poly.local);  // the body frame the engine would build
+    any = true;
+  }
+  if (!any) return nullptr;
+  return shapes;
 }
 
 FramePtr capture_frame(const dem::Simulation& sim, const FrameStats& st) {

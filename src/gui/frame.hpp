@@ -83,5 +83,7 @@ struct FrameStats {
 FramePtr capture_frame(const dem::Simulation& sim, const FrameStats& stats);
 // Polygon outlines as the engine holds them (empty entries for discs); null without polygons.
 std::shared_ptr<const PolygonShapes> polygon_shapes(const dem::Simulation& sim);
+// The same from a scene's block specs (the editor's frames, before any simulation).
+std::shared_ptr<const PolygonShapes> polygon_shapes(const dem::Scene& scene);
 
 }  // namespace sand::gui

@@ -7,9 +7,9 @@
 
 #include "args.hpp"
 #include "bindings.hpp"
-#include "geometry/polygon.hpp"
 #include "context.hpp"
 #include "errors.hpp"
+#include "model/polygon_spec.hpp"
 
 namespace sand::lua::detail {
 
@@ -263,11 +263,8 @@ int scene_polygon(lua_State* L) {
   b.kind = dem::BlockKind::Polygon;
   b.vertices = a.points("vertices");
   // The engine's own validation, here at the call so that the error names this line.
-  dem::ConvexPolygon shape;
-  std::string why;
-  if (!dem::make_convex_polygon(b.vertices, 0.0, shape, why)) a.bad("vertices", why);
-  b.position = shape.centroid;
-  b.radius = shape.bounding_radius;
+  const std::string wrong = dem::set_polygon_geometry(b);
+  if (!wrong.empty()) a.bad("vertices", wrong);
   block_common(L, a, *sb.scene, b);
   const int id = sb.scene->add_block(std::move(b));
   lua_pushinteger(L, id);
