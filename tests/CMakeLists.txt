@@ -42,3 +42,8 @@ set_tests_properties(test_hard_cases PROPERTIES LABELS stability TIMEOUT 1200)
 if(SAND_GUI)
   add_subdirectory(gui)
 endif()
+# Effects (issue 7): rolling resistance, cohesion, pore fluid, moving walls, checks.
+sand_test(test_rolling unit)
+sand_test(test_cohesion unit)
+sand_test(test_fluid unit)
+sand_lua_test(test_effects unit)

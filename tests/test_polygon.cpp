@@ -294,8 +294,10 @@ TEST_CASE("checkpoints carry polygons and restart bit-identically; version 1 fil
   std::vector<char> bytes = io::encode_checkpoint(sc, c.world().s);
   // Layout: magic (8), version (4), body length (8), body, checksum (8); the v2 section is the
   // last 2 + 15 + 18 arrays of the body (shape offsets {0} hold one int, the others are empty).
-  const std::size_t v2 = 8 + 4 + 8 * 34;
-  std::vector<char> body(bytes.begin() + 20, bytes.end() - 8 - v2);
+  // The version 3 tail follows: one material's rolling damping (8), no fluid (1), two empty
+  // rolling-history arrays (8 + 8).
+  const std::size_t v2 = 8 + 4 + 8 * 34, v3 = 8 + 1 + 8 + 8;
+  std::vector<char> body(bytes.begin() + 20, bytes.end() - 8 - v2 - v3);
   io::Writer w;
   for (char ch : {'S', 'A', 'N', 'D', 'C', 'K', '\0', '\0'}) w.pod(ch);
   w.pod<std::uint32_t>(1), w.vec(body), w.pod<std::uint64_t>(io::fnv1a(body.data(), body.size()));

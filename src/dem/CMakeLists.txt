@@ -15,6 +15,9 @@ add_library(sand_dem STATIC
   contact/contact_stage.cpp
   effects/damping.cpp
   effects/wall_motion.cpp
+  effects/fluid.cpp
+  model/effects_check.cpp
+  contact/effect_kernels.cpp
   integrate/leapfrog.cpp
   probe/energy.cpp
   io/checkpoint.cpp

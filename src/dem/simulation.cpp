@@ -11,6 +11,7 @@
 
 #include "contact/contact_stage.hpp"
 #include "effects/damping.hpp"
+#include "effects/fluid.hpp"
 #include "effects/wall_motion.hpp"
 #include "integrate/leapfrog.hpp"
 #include "search/search_stage.hpp"
@@ -87,7 +88,13 @@ double dense_packing_critical(const World& w) {
   for (const PairParams& p : w.table.table) kn = std::max(kn, p.kn), kt = std::max(kt, p.kt);
   const double im = B.inv_mass[light];
   const double rot = B.radius[light] * B.radius[light] * B.inv_inertia[light];
-  const double w2 = 6.0 * (kn * 2.0 * im + (w.friction ? kt * 2.0 * (im + rot) : 0.0));
+  double w2 = 6.0 * (kn * 2.0 * im + (w.friction ? kt * 2.0 * (im + rot) : 0.0));
+  if (w.rolling) {  // the rolling springs (contact/rolling.hpp) of six equal neighbours
+    double mu_r = 0.0;
+    for (const PairParams& p : w.table.table) mu_r = std::max(mu_r, p.rolling);
+    const double r_eff = 0.5 * B.radius[light];
+    w2 += 6.0 * 2.25 * kn * mu_r * mu_r * r_eff * r_eff * 2.0 * B.inv_inertia[light];
+  }
   const double omega = std::sqrt(w2);
   double zeta = w.table.max_zeta();
   if (w.scene.settings.damping == DampingKind::Viscous)
@@ -165,6 +172,17 @@ void Simulation::build(State* restored) {
   }
   w.dashpot = w.table.any_damping();
   w.friction = w.table.any_friction();
+  // Rolling resistance and cohesion (contact/rolling.hpp, contact/cohesion.hpp): a bond reaches
+  // C / kn beyond touching, so the margin covers twice that (a bonded pair stays a candidate).
+  w.rolling = w.table.any_rolling();
+  w.cohesion = w.table.max_cohesive_range() > 0.0;
+  if (w.cohesion) w.margin = std::max(w.margin, 2.0 * w.table.max_cohesive_range());
+  w.s.pairs.rolling_history = w.s.wall_contacts.rolling_history = w.rolling;
+  if (w.rolling) {  // a restart from a file without rolling history starts its springs at zero
+    if (w.s.pairs.mr.size() != w.s.pairs.size()) w.s.pairs.mr.assign(w.s.pairs.size(), 0.0);
+    if (w.s.wall_contacts.mr.size() != w.s.wall_contacts.size())
+      w.s.wall_contacts.mr.assign(w.s.wall_contacts.size(), 0.0);
+  }
   w.walls = compile_walls(sc.walls, 2.0 * w.r_max + w.margin, w.r_min);
   if (!restored) {
     w.s.wall_offset.assign(sc.walls.size(), Vec2{});
@@ -219,6 +237,7 @@ void Simulation::build(State* restored) {
   stages_.push_back(std::make_unique<SearchStage>());
   stages_.push_back(std::make_unique<ContactStage>(w));
   stages_.push_back(std::make_unique<ForceStage>(w));
+  if (sc.fluid && sc.fluid->density > 0.0) stages_.push_back(std::make_unique<FluidStage>(w));
   switch (sc.settings.damping) {
     case DampingKind::None: break;
     case DampingKind::Local:
@@ -436,6 +455,12 @@ std::uint64_t Simulation::state_hash() const {
     }
   for (std::size_t q = 0; q < s.wall_contacts.size(); ++q)
     if (s.wall_contacts.active[q]) f.bytes(&s.wall_contacts.ft[q], sizeof(double));
+  if (s.pairs.rolling_history) {  // rolling springs (only in scenes with rolling resistance)
+    for (std::size_t p = 0; p < s.pairs.size(); ++p)
+      if (s.pairs.active[p]) f.bytes(&s.pairs.mr[p], sizeof(double));
+    for (std::size_t q = 0; q < s.wall_contacts.size(); ++q)
+      if (s.wall_contacts.active[q]) f.bytes(&s.wall_contacts.mr[q], sizeof(double));
+  }
   for (std::size_t p = 0; p < s.poly_pairs.size(); ++p)  // polygon contacts (none without polygons)
     if (s.poly_pairs.active[p]) {
       const std::int32_t k[2] = {B.id[s.poly_pairs.i[p]], B.id[s.poly_pairs.j[p]]};

@@ -72,6 +72,7 @@ struct World {
   std::vector<double> chunk_diss;  // per fixed chunk of pairs
   std::vector<int> chunk_contacts;
   bool dashpot = false, friction = false;
+  bool rolling = false, cohesion = false;  // some pair has rolling resistance / cohesion
   bool warned_dt = false;
   // Polygons: set at build when the scene has any; the stages run no polygon code otherwise.
   bool polygons = false;

@@ -6,6 +6,7 @@ add_library(sand_lua STATIC
   sandbox.cpp
   bind_common.cpp
   bind_scene.cpp
+  bind_fluid.cpp
   bind_generate.cpp
   bind_sim.cpp
   script_runner.cpp

@@ -141,7 +141,8 @@ int scene_material(lua_State* L) {
   SceneBox& sb = check_scene(L, 1, "scene:material");
   const TableArgs a(
       L, 2, "scene:material",
-      {"name", "density", "kn", "kt", "friction", "restitution", "rolling", "cohesion"});
+      {"name", "density", "kn", "kt", "friction", "restitution", "rolling", "cohesion",
+       "rolling_damping"});
   dem::Material m;
   m.name = a.string("name", "");
   if (!m.name.empty() && sb.scene->find_material(m.name) >= 0)
@@ -154,6 +155,7 @@ int scene_material(lua_State* L) {
   m.restitution = a.number("restitution", m.restitution);
   m.rolling = a.number("rolling", m.rolling);
   m.cohesion = a.number("cohesion", m.cohesion);
+  m.rolling_damping = a.number("rolling_damping", m.rolling_damping);
   const int id = sb.scene->add_material(std::move(m));
   lua_pushinteger(L, id);
   return 1;
@@ -348,7 +350,8 @@ void register_scene(lua_State* L, int module) {
       {"polyline", guarded<scene_polyline>}, {"arc", guarded<scene_arc>},
       {"spline", guarded<scene_spline>},     {"disc", guarded<scene_disc>},
       {"polygon", guarded<scene_polygon>},   {"simulate", guarded<scene_simulate>},
-      {"counts", guarded<scene_counts>},     {nullptr, nullptr}};
+      {"counts", guarded<scene_counts>},     {"fluid", guarded<scene_fluid>},
+      {nullptr, nullptr}};
   make_type(L, kSceneMeta, methods, guarded<scene_index>, guarded<scene_newindex>, scene_tostring,
             true);
   luaL_getmetatable(L, kSceneMeta);

@@ -32,6 +32,7 @@ struct SimBox {
 void register_scene(lua_State* L, int module);     // sand.scene and the scene type
 void register_generate(lua_State* L, int module);  // sand.generate
 void register_sim(lua_State* L, int module);       // the simulation type, read_checkpoint, clock
+int scene_fluid(lua_State* L);                     // scene:fluid{...} (bind_fluid.cpp)
 
 SceneBox* push_scene_box(lua_State* L);  // [..., scene] with an empty box
 SimBox* push_sim_box(lua_State* L);      // [..., sim] with an empty box

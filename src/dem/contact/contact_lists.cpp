@@ -9,12 +9,14 @@ namespace dem {
 void BlockPairs::resize(std::size_t n) {
   i.resize(n), j.resize(n), ft.resize(n), cn.resize(n), active.resize(n);
   fn.resize(n), force.resize(n);
+  if (rolling_history) mr.resize(n);
 }
 
 void WallContacts::resize(std::size_t n) {
   block.resize(n), group.resize(n), lo.resize(n), hi.resize(n), piece.resize(n);
   ft.resize(n), cn.resize(n), active.resize(n), fn.resize(n), fx.resize(n), fy.resize(n);
   tq.resize(n), px.resize(n), py.resize(n);
+  if (rolling_history) mr.resize(n);
 }
 
 void Incidence::build(const BlockPairs& p, const WallContacts& w, std::size_t n) {
@@ -44,6 +46,7 @@ double merge_block_pairs(BlockPairs& pairs, const std::vector<std::uint64_t>& ca
                          const std::vector<double>& inv_mass, const std::vector<std::uint16_t>& mat,
                          const PairTable& table) {
   BlockPairs out;
+  out.rolling_history = pairs.rolling_history;
   out.resize(cand.size());
   double dropped = 0.0;
   std::size_t o = 0;
@@ -62,6 +65,7 @@ double merge_block_pairs(BlockPairs& pairs, const std::vector<std::uint64_t>& ca
     out.active[k] = kept ? pairs.active[o] : 0;
     out.fn[k] = kept ? pairs.fn[o] : 0.0;
     out.force[k] = kept ? pairs.force[o] : PairForce{};
+    if (out.rolling_history) out.mr[k] = kept ? pairs.mr[o] : 0.0;
     if (kept) ++o;
   }
   for (; o < pairs.size(); ++o)
@@ -90,6 +94,8 @@ double merge_wall_contacts(WallContacts& wc, const std::vector<std::uint64_t>& c
   out.piece.assign(n, -1), out.ft.assign(n, 0.0), out.cn.assign(n, 0.0), out.active.assign(n, 0);
   out.fn.assign(n, 0.0), out.fx.assign(n, 0.0), out.fy.assign(n, 0.0), out.tq.assign(n, 0.0);
   out.px.assign(n, 0.0), out.py.assign(n, 0.0);
+  out.rolling_history = wc.rolling_history;
+  if (out.rolling_history) out.mr.assign(n, 0.0);
   double dropped = 0.0;
   std::size_t o = 0;
   auto key = [](const WallContacts& w, std::size_t k) { return pair_key(w.block[k], w.group[k]); };
@@ -109,6 +115,7 @@ double merge_wall_contacts(WallContacts& wc, const std::vector<std::uint64_t>& c
       out.ft[k] = wc.ft[o], out.active[k] = wc.active[o], out.piece[k] = wc.piece[o];
       out.fn[k] = wc.fn[o], out.fx[k] = wc.fx[o], out.fy[k] = wc.fy[o], out.tq[k] = wc.tq[o];
       out.px[k] = wc.px[o], out.py[k] = wc.py[o];
+      if (out.rolling_history) out.mr[k] = wc.mr[o];
       ++o;
     }
   }

@@ -33,6 +33,10 @@ struct BlockPairs {
   std::vector<std::uint8_t> active;     // touching at the last evaluation
   std::vector<double> fn;               // N, normal force (>= 0)
   std::vector<PairForce> force;
+  // Rolling resistance (contact/rolling.hpp): the rolling spring's moment on i (N m), kept only
+  // when the scene has rolling (rolling_history set at build; empty otherwise).
+  std::vector<double> mr;
+  bool rolling_history = false;
   std::size_t size() const { return i.size(); }
   void resize(std::size_t n);
 };
@@ -46,6 +50,8 @@ struct WallContacts {
   std::vector<std::uint8_t> active;
   std::vector<double> fn, fx, fy, tq;   // force and torque on the block
   std::vector<double> px, py;           // m, contact point on the wall
+  std::vector<double> mr;               // N m, rolling moment on the block (only with rolling)
+  bool rolling_history = false;
   std::size_t size() const { return block.size(); }
   void resize(std::size_t n);
 };

@@ -4,6 +4,7 @@
 
 #include "contact/disc_disc.hpp"
 #include "contact/disc_wall.hpp"
+#include "contact/effect_kernels.hpp"
 #include "contact/poly_kernels.hpp"
 #include "parallel.hpp"
 
@@ -31,6 +32,12 @@ ContactStage::ContactStage(const World& w) {
   if (w.dashpot && !w.friction) pairs_ = pick_pairs<true, false>(one), walls_ = walls_kernel<true, false>;
   if (!w.dashpot && w.friction) pairs_ = pick_pairs<false, true>(one), walls_ = walls_kernel<false, true>;
   if (!w.dashpot && !w.friction) pairs_ = pick_pairs<false, false>(one), walls_ = walls_kernel<false, false>;
+  if (w.rolling || w.cohesion) {  // the effect kernels (contact/effect_kernels.hpp)
+    const EffectKernels k = pick_effect_kernels(w.dashpot, w.friction, one, w.rolling, w.cohesion);
+    pairs_ = k.pairs, walls_ = k.walls;
+    if (w.rolling) name_ += " + rolling resistance";
+    if (w.cohesion) name_ += " + cohesion";
+  }
   if (w.polygons) {
     poly_pairs_ = pick_poly_pairs_kernel(w.dashpot, w.friction);
     poly_walls_ = pick_poly_walls_kernel(w.dashpot, w.friction);

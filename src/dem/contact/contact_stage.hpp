@@ -3,6 +3,8 @@
 // walls, then polygon partners ascending and polygon wall features, in list order) and adds gravity when the scene has it. The kernels are picked once, when the pipeline is
 // built, from what the scene enables (dashpot, friction, gravity).
 #pragma once
+#include <string>
+
 #include "stage.hpp"
 #include "world.hpp"
 
@@ -11,11 +13,12 @@ namespace dem {
 class ContactStage final : public Stage {
  public:
   explicit ContactStage(const World& w);
-  const char* name() const override { return "contacts"; }
+  const char* name() const override { return name_.c_str(); }
   const char* category() const override { return "contacts"; }
   void run(World& w) override;
 
  private:
+  std::string name_ = "contacts";  // "contacts + rolling resistance + cohesion" when they run
   void (*pairs_)(World&, std::size_t, std::size_t, struct KernelEnergy&) = nullptr;  // picked once
   void (*walls_)(World&, std::size_t, std::size_t, struct KernelEnergy&) = nullptr;
   // Polygon kernels (contact/poly_kernels.hpp); null in a scene without polygons.

@@ -4,13 +4,17 @@
 // fused in one loop so each pair's data is read once. The kernel is a template on what the
 // scene enables: no dashpot (restitution 1) means no damping term; no friction means no
 // tangential history. Mixed-material scenes look their parameters up per pair.
+// Rolling resistance (rolling.hpp) and cohesion (cohesion.hpp) are two more template flags,
+// instantiated only for scenes that have them: without, the kernel is the same code as before.
 // Energy: each pair's dissipation (linear_cundall.hpp) is summed per fixed chunk of pairs, then
 // chunk by chunk, so the totals do not depend on the thread count.
 #pragma once
 #include <cmath>
 
+#include "contact/cohesion.hpp"
 #include "contact/contact_lists.hpp"
 #include "contact/linear_cundall.hpp"
+#include "contact/rolling.hpp"
 #include "contact/pair_params.hpp"
 #include "model/blocks.hpp"
 
@@ -21,7 +25,8 @@ struct KernelEnergy {
   int contacts = 0;
 };
 
-template <bool kDashpot, bool kFriction, bool kOneMaterial>
+template <bool kDashpot, bool kFriction, bool kOneMaterial, bool kRolling = false,
+          bool kCohesion = false>
 void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
                      const PairTable& table, double dt, std::size_t begin, std::size_t end,
                      KernelEnergy& e) {
@@ -54,10 +59,45 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
     const double li = a.radius - 0.5 * delta, lj = b.radius - 0.5 * delta;  // centre to contact
     const double vn = dvx * nx + dvy * ny;  // > 0: separating
     const double vt = dvx * -ny + dvy * nx - (a.spin * li + b.spin * lj);
-    LinearCundallOut f = linear_cundall<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
-    const bool touching = f.fn > 0.0 || delta > 0.0;
-    if (!touching) f.fn = 0.0, f.ft = 0.0;  // separated: the tangential spring is released
-    diss += contact_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt, kFriction);
+    LinearCundallOut f;
+    bool touching;
+    if constexpr (kCohesion) {
+      if (P.active[p] && pp.cohesion > 0.0) {  // bonded: may pull, up to the strength
+        const CohesiveOut c = cohesive_law<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
+        f.fn = c.fn, f.ft = c.ft, touching = c.bonded;
+        diss += cohesive_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt, c.bonded, kFriction);
+      } else {
+        f = linear_cundall<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
+        touching = f.fn > 0.0 || delta > 0.0;
+        if (!touching) f.fn = 0.0, f.ft = 0.0;
+        diss += contact_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt, kFriction);
+      }
+    } else {
+      f = linear_cundall<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
+      touching = f.fn > 0.0 || delta > 0.0;
+      if (!touching) f.fn = 0.0, f.ft = 0.0;  // separated: the tangential spring is released
+      diss += contact_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt, kFriction);
+    }
+    [[maybe_unused]] double mi = 0.0;  // rolling moment on i (its opposite on j)
+    if constexpr (kRolling) {
+      if (pp.rolling > 0.0) {
+        const double r_eff = a.radius * b.radius / rsum;
+        if (touching) {
+          double inertia_r = 0.0;
+          if (pp.rolling_damping > 0.0) {
+            const double ci = 1.0 / B.inv_inertia[i] + B.mass[i] * a.radius * a.radius;
+            const double cj = 1.0 / B.inv_inertia[j] + B.mass[j] * b.radius * b.radius;
+            inertia_r = ci * cj / (ci + cj);
+          }
+          const RollingOut r = rolling_resistance(pp, r_eff, f.fn, a.spin - b.spin, P.mr[p], inertia_r, dt);
+          diss += r.dissipated;
+          P.mr[p] = r.spring, mi = r.moment;
+        } else {
+          diss += rolling_strain(pp, r_eff, P.mr[p]);  // released
+          P.mr[p] = 0.0;
+        }
+      }
+    }
     P.active[p] = touching;
     P.ft[p] = f.ft;
     P.fn[p] = f.fn;
@@ -66,7 +106,10 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
       continue;
     }
     ++contacts;
-    P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft, -lj * f.ft};
+    if constexpr (kRolling)
+      P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft + mi, -lj * f.ft - mi};
+    else
+      P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft, -lj * f.ft};
   }
   e.dissipated += diss;
   e.contacts += contacts;

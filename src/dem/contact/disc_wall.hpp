@@ -32,7 +32,7 @@ inline bool closest_in_group(const WallPieces& W, int lo, int hi, Vec2 c, Vec2& 
   return best < INFINITY;
 }
 
-template <bool kDashpot, bool kFriction>
+template <bool kDashpot, bool kFriction, bool kRolling = false, bool kCohesion = false>
 void disc_wall_range(const BlockArrays& B, WallContacts& C, const WallPieces& W,
                      const PairTable& table, double dt, std::size_t begin, std::size_t end,
                      KernelEnergy& e) {
@@ -53,6 +53,7 @@ void disc_wall_range(const BlockArrays& B, WallContacts& C, const WallPieces& W,
     const PairParams& pp = table(B.material[b], W.wall_material[wall]);
     if (!found) {  // the wall went away: its springs were booked when it was removed
       C.active[k] = 0, C.ft[k] = 0.0, C.fn[k] = 0.0;
+      if constexpr (kRolling) C.mr[k] = 0.0;
       continue;
     }
     const double d = std::sqrt(d2);
@@ -68,10 +69,39 @@ void disc_wall_range(const BlockArrays& B, WallContacts& C, const WallPieces& W,
     const double vn = dot(dv, n);
     // Contact point velocity of the disc: v + w x (-d n) = v - w d t.
     const double vt = dv.x * -n.y + dv.y * n.x - B.spin[b] * d;
-    LinearCundallOut f = linear_cundall<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
-    const bool touching = f.fn > 0.0 || delta > 0.0;
-    if (!touching) f.fn = 0.0, f.ft = 0.0;
-    diss += contact_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt, kFriction);
+    LinearCundallOut f;
+    bool touching;
+    if constexpr (kCohesion) {
+      if (C.active[k] && pp.cohesion > 0.0) {  // bonded (cohesion.hpp)
+        const CohesiveOut c = cohesive_law<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
+        f.fn = c.fn, f.ft = c.ft, touching = c.bonded;
+        diss += cohesive_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt, c.bonded, kFriction);
+      } else {
+        f = linear_cundall<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
+        touching = f.fn > 0.0 || delta > 0.0;
+        if (!touching) f.fn = 0.0, f.ft = 0.0;
+        diss += contact_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt, kFriction);
+      }
+    } else {
+      f = linear_cundall<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
+      touching = f.fn > 0.0 || delta > 0.0;
+      if (!touching) f.fn = 0.0, f.ft = 0.0;
+      diss += contact_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt, kFriction);
+    }
+    [[maybe_unused]] double mr = 0.0;  // rolling moment on the block (rolling.hpp; R* = r)
+    if constexpr (kRolling) {
+      if (pp.rolling > 0.0) {
+        if (touching) {
+          const double inertia_r = pp.rolling_damping > 0.0 ? 1.0 / B.inv_inertia[b] + B.mass[b] * r * r : 0.0;
+          const RollingOut ro = rolling_resistance(pp, r, f.fn, B.spin[b], C.mr[k], inertia_r, dt);
+          diss += ro.dissipated;
+          C.mr[k] = ro.spring, mr = ro.moment;
+        } else {
+          diss += rolling_strain(pp, r, C.mr[k]);
+          C.mr[k] = 0.0;
+        }
+      }
+    }
     C.active[k] = touching;
     C.ft[k] = f.ft;
     C.fn[k] = f.fn;
@@ -80,7 +110,8 @@ void disc_wall_range(const BlockArrays& B, WallContacts& C, const WallPieces& W,
     C.piece[k] = piece;
     C.fx[k] = f.fn * n.x - f.ft * n.y;
     C.fy[k] = f.fn * n.y + f.ft * n.x;
-    C.tq[k] = -d * f.ft;
+    if constexpr (kRolling) C.tq[k] = -d * f.ft + mr;
+    else C.tq[k] = -d * f.ft;
     C.px[k] = q.x, C.py[k] = q.y;
   }
   e.dissipated += diss;

@@ -25,6 +25,7 @@ PairTable mix_materials(const std::vector<Material>& mats) {
       pp.zeta = zeta_for_restitution(pp.restitution);
       pp.rolling = std::min(p.rolling, q.rolling);
       pp.cohesion = std::min(p.cohesion, q.cohesion);
+      pp.rolling_damping = pp.rolling > 0.0 ? std::min(p.rolling_damping, q.rolling_damping) : 0.0;
       pp.inv_kn = 1.0 / pp.kn;
       pp.inv_kt = 1.0 / pp.kt;
     }
@@ -36,6 +37,14 @@ bool PairTable::any_damping() const {
 }
 bool PairTable::any_friction() const {
   return std::any_of(table.begin(), table.end(), [](const PairParams& p) { return p.friction > 0; });
+}
+bool PairTable::any_rolling() const {
+  return std::any_of(table.begin(), table.end(), [](const PairParams& p) { return p.rolling > 0; });
+}
+double PairTable::max_cohesive_range() const {
+  double r = 0.0;
+  for (const PairParams& p : table) r = std::max(r, p.cohesion * p.inv_kn);
+  return r;
 }
 double PairTable::max_zeta() const {
   double z = 0.0;

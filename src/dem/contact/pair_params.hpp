@@ -16,6 +16,7 @@ struct PairParams {
   double restitution = 1.0;
   double zeta = 0.0;      // normal damping ratio (clamped law)
   double rolling = 0.0;
+  double rolling_damping = 0.0;  // fraction of the rolling mode's critical damping
   double cohesion = 0.0;  // N
   double inv_kn = 0.0;    // m/N (precomputed: no division in the pair loop)
   double inv_kt = 0.0;    // m/N
@@ -27,6 +28,8 @@ struct PairTable {
   const PairParams& operator()(int a, int b) const { return table[a * n + b]; }
   bool any_damping() const;
   bool any_friction() const;
+  bool any_rolling() const;
+  double max_cohesive_range() const;  // m, largest cohesion / kn (0 without cohesion)
   double max_zeta() const;
 };
 

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "io/binary_io.hpp"
+#include "model/effects_check.hpp"
 #include "simulation.hpp"
 #include "world.hpp"
 
@@ -107,6 +108,41 @@ void put_state(Writer& o, const State& s) {
   o.vec(V.block), o.vec(V.group), o.vec(V.feature), o.vec(V.lo), o.vec(V.hi), o.vec(V.ft), o.vec(V.cn);
   o.vec(V.active), o.vec(V.fn), o.vec(V.strain), o.vec(V.depth), o.vec(V.fx), o.vec(V.fy), o.vec(V.tq);
   o.vec(V.px), o.vec(V.py), o.vec(V.nx), o.vec(V.ny);
+}
+
+// Version 3, after everything else (so a version 2 file is this file's prefix): the effects
+// (rolling damping per material, the pore fluid if any) and the rolling springs.
+void put_effects(Writer& o, const Scene& sc, const State& s) {
+  for (const Material& m : sc.materials) o.pod(m.rolling_damping);
+  o.pod<std::uint8_t>(sc.fluid.has_value());
+  if (sc.fluid) {
+    const FluidSpec& f = *sc.fluid;
+    o.pod(f.level), o.pod(f.density), o.pod(f.viscosity), o.pod(f.velocity), o.pod(f.drag);
+    o.pod(f.cd), o.pod(f.linear), o.pod(f.source_line);
+  }
+  o.vec(s.pairs.mr), o.vec(s.wall_contacts.mr);
+}
+
+void get_effects(Reader& in, Scene& sc, State& s) {
+  try {
+    for (Material& m : sc.materials) {
+      m.rolling_damping = in.pod<double>();
+      check_material_effects(m);
+    }
+    if (in.pod<std::uint8_t>() != 0) {
+      FluidSpec f;
+      f.level = in.pod<double>(), f.density = in.pod<double>(), f.viscosity = in.pod<double>();
+      f.velocity = in.pod<Vec2>(), f.drag = get_enum<DragLaw>(in, 2, "drag law");
+      f.cd = in.pod<double>(), f.linear = in.pod<double>(), f.source_line = in.pod<int>();
+      sc.set_fluid(f);  // validates
+    }
+  } catch (const SceneError& e) {
+    throw FormatError(std::string("invalid scene in checkpoint: ") + e.what());
+  }
+  in.vec(s.pairs.mr), in.vec(s.wall_contacts.mr);
+  if ((!s.pairs.mr.empty() && s.pairs.mr.size() != s.pairs.size()) ||
+      (!s.wall_contacts.mr.empty() && s.wall_contacts.mr.size() != s.wall_contacts.size()))
+    throw FormatError("rolling history arrays differ in length from the contacts");
 }
 
 template <class... V>
@@ -226,6 +262,7 @@ std::vector<char> encode_checkpoint(const Scene& scene, const State& s) {
   Writer body;
   put_scene(body, scene);
   put_state(body, s);
+  put_effects(body, scene, s);
   Writer out;
   for (char c : kMagic) out.pod(c);
   out.pod<std::uint32_t>(kCheckpointVersion);
@@ -239,7 +276,7 @@ void decode_checkpoint(const std::vector<char>& bytes, Scene& scene, State& s) {
   for (char c : kMagic)
     if (in.pod<char>() != c) throw FormatError("not a SAND checkpoint (bad magic)");
   const auto version = in.pod<std::uint32_t>();
-  if (version != kCheckpointVersion && version != 1)
+  if (version != kCheckpointVersion && version != 1 && version != 2)
     throw FormatError("checkpoint version " + std::to_string(version) + " is not supported (expected " +
                       std::to_string(kCheckpointVersion) + ")");
   std::vector<char> body;
@@ -254,6 +291,7 @@ void decode_checkpoint(const std::vector<char>& bytes, Scene& scene, State& s) {
     throw FormatError(std::string("invalid scene in checkpoint: ") + e.what());
   }
   get_state(b, s, scene, version);
+  if (version >= 3) get_effects(b, scene, s);
   if (!b.done()) throw FormatError("unexpected bytes at the end of the state");
 }
 

@@ -13,8 +13,9 @@ namespace dem {
 struct State;
 namespace io {
 
-// Version 2 adds polygon shapes and contact lists; version 1 files (discs only) still load.
-inline constexpr unsigned kCheckpointVersion = 2;
+// Version 2 adds polygon shapes and contact lists; version 3 adds the effects (rolling damping,
+// the pore fluid, rolling springs) at the end. Version 1 (discs only) and 2 files still load.
+inline constexpr unsigned kCheckpointVersion = 3;
 
 std::vector<char> encode_checkpoint(const Scene& scene, const State& s);
 // Throws FormatError (with a message) on anything malformed.

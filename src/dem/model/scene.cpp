@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "model/effects_check.hpp"
+
 namespace dem {
 namespace {
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
@@ -20,6 +22,7 @@ int Scene::add_material(Material m) {
           "restitution must be in (0, 1]", "restitution");
   require(std::isfinite(m.rolling) && m.rolling >= 0.0, "rolling must be >= 0", "rolling");
   require(std::isfinite(m.cohesion) && m.cohesion >= 0.0, "cohesion must be >= 0", "cohesion");
+  check_material_effects(m);
   if (m.name.empty()) m.name = "material" + std::to_string(materials.size() + 1);
   materials.push_back(std::move(m));
   return static_cast<int>(materials.size()) - 1;
@@ -35,6 +38,7 @@ int Scene::add_block(BlockSpec b) {
   require(b.material >= 0 && b.material < static_cast<int>(materials.size()),
           "block material does not exist", "material");
   require(b.density < 0.0 || std::isfinite(b.density), "density must be finite", "density");
+  check_block_effects(*this, b);
   blocks.push_back(std::move(b));
   return static_cast<int>(blocks.size()) - 1;
 }
@@ -74,6 +78,11 @@ int Scene::add_wall(WallSpec w) {
   return static_cast<int>(walls.size()) - 1;
 }
 
+void Scene::set_fluid(FluidSpec f) {
+  check_fluid(settings, f);
+  fluid = f;
+}
+
 int Scene::find_material(const std::string& name) const {
   for (size_t i = 0; i < materials.size(); ++i)
     if (materials[i].name == name) return static_cast<int>(i);
@@ -98,6 +107,7 @@ void Scene::validate() const {
   }
   if (!blocks.empty() || !walls.empty())
     require(!materials.empty(), "the scene has blocks or walls but no material", "material");
+  check_effects(*this);
 }
 
 std::string to_string(DampingKind k) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/vec2.hpp"
+#include "model/fluid_spec.hpp"
 
 namespace dem {
 
@@ -30,6 +31,7 @@ struct Material {
   double restitution = 1.0;  // normal coefficient of restitution (1: no dashpot)
   double rolling = 0.0;      // rolling resistance coefficient (0: effect off)
   double cohesion = 0.0;     // N, normal tensile strength (0: effect off)
+  double rolling_damping = 0.0;  // viscous part of rolling resistance, fraction of critical
   double tangential_stiffness() const { return kt < 0.0 ? 0.5 * kn : kt; }
 };
 
@@ -94,10 +96,12 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<BlockSpec> blocks;  // block id = index
   std::vector<WallSpec> walls;    // wall id = index
+  std::optional<FluidSpec> fluid; // pore fluid (effects/fluid.hpp); absent: none
 
   int add_material(Material m);
   int add_block(BlockSpec b);
   int add_wall(WallSpec w);
+  void set_fluid(FluidSpec f);  // validates (model/effects_check.cpp)
   int find_material(const std::string& name) const;  // -1 if absent
   // Throws SceneError naming the offending key when the description is inconsistent.
   void validate() const;

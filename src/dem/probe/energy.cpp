@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact/rolling.hpp"
 #include "world.hpp"
 
 namespace dem {
@@ -54,8 +55,13 @@ double pair_strain(const World& w, std::size_t p) {
   const int i = P.i[p], j = P.j[p];
   const PairParams& pp = w.table(B.material[i], B.material[j]);
   const double d = std::hypot(B.x[j] - B.x[i], B.y[j] - B.y[i]);
-  const double delta = std::max(0.0, B.radius[i] + B.radius[j] - d);
-  return 0.5 * pp.kn * delta * delta + 0.5 * P.ft[p] * P.ft[p] * pp.inv_kt;
+  // A cohesive bond's spring stores energy on both sides of touching (contact/cohesion.hpp).
+  const double raw = B.radius[i] + B.radius[j] - d;
+  const double delta = pp.cohesion > 0.0 ? raw : std::max(0.0, raw);
+  double e = 0.5 * pp.kn * delta * delta + 0.5 * P.ft[p] * P.ft[p] * pp.inv_kt;
+  if (P.rolling_history)
+    e += rolling_strain(pp, B.radius[i] * B.radius[j] / (B.radius[i] + B.radius[j]), P.mr[p]);
+  return e;
 }
 
 double wall_contact_strain(const World& w, std::size_t k) {
@@ -65,8 +71,11 @@ double wall_contact_strain(const World& w, std::size_t k) {
   const PairParams& pp =
       w.table(B.material[b], w.walls.wall_material[w.walls.groups[C.group[k]].wall]);
   const double d = std::hypot(B.x[b] - C.px[k], B.y[b] - C.py[k]);
-  const double delta = std::max(0.0, B.radius[b] - d);
-  return 0.5 * pp.kn * delta * delta + 0.5 * C.ft[k] * C.ft[k] * pp.inv_kt;
+  const double raw = B.radius[b] - d;
+  const double delta = pp.cohesion > 0.0 ? raw : std::max(0.0, raw);
+  double e = 0.5 * pp.kn * delta * delta + 0.5 * C.ft[k] * C.ft[k] * pp.inv_kt;
+  if (C.rolling_history) e += rolling_strain(pp, B.radius[b], C.mr[k]);
+  return e;
 }
 
 double block_energy(const World& w, std::size_t k) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "contact/rolling.hpp"
 #include "geometry/closest_point.hpp"
 #include "world.hpp"
 
@@ -110,8 +111,12 @@ double contact_critical_dt(const World& w) {
     const double dx = B.x[j] - B.x[i], dy = B.y[j] - B.y[i], rs = B.radius[i] + B.radius[j];
     if (dx * dx + dy * dy >= rs * rs) continue;
     const PairParams& pp = w.table(B.material[i], B.material[j]);
-    const double g = pp.kn * (B.inv_mass[i] + B.inv_mass[j]) +
-                     (w.friction ? pp.kt * (B.inv_mass[i] + rot(i) + B.inv_mass[j] + rot(j)) : 0.0);
+    double g = pp.kn * (B.inv_mass[i] + B.inv_mass[j]) +
+               (w.friction ? pp.kt * (B.inv_mass[i] + rot(i) + B.inv_mass[j] + rot(j)) : 0.0);
+    if (w.rolling) {  // the rolling spring (contact/rolling.hpp)
+      const double r_eff = B.radius[i] * B.radius[j] / rs;
+      g += rolling_stiffness(pp, r_eff) * (B.inv_inertia[i] + B.inv_inertia[j]);
+    }
     s[i] += g, s[j] += g;
   }
   for (std::size_t k = 0; k < w.s.wall_contacts.size(); ++k) {
@@ -120,6 +125,7 @@ double contact_critical_dt(const World& w) {
         w.table(B.material[b], w.walls.wall_material[w.walls.groups[w.s.wall_contacts.group[k]].wall]);
     // a candidate within the margin: count it (conservative)
     s[b] += pp.kn * B.inv_mass[b] + (w.friction ? pp.kt * (B.inv_mass[b] + rot(b)) : 0.0);
+    if (w.rolling) s[b] += rolling_stiffness(pp, B.radius[b]) * B.inv_inertia[b];
   }
   if (w.polygons) add_polygon_stiffness(w, s);
   double w2 = 0.0;

@@ -1,0 +1,22 @@
+// The disc kernels with rolling resistance and/or cohesion (contact/rolling.hpp,
+// contact/cohesion.hpp), picked once when the pipeline is built, only for a scene whose
+// materials ask for them. A scene without either never instantiates or runs this code.
+#pragma once
+#include <cstddef>
+
+namespace dem {
+
+struct World;
+struct KernelEnergy;
+
+using ContactKernel = void (*)(World&, std::size_t, std::size_t, KernelEnergy&);
+
+struct EffectKernels {
+  ContactKernel pairs = nullptr;
+  ContactKernel walls = nullptr;
+};
+
+EffectKernels pick_effect_kernels(bool dashpot, bool friction, bool one_material, bool rolling,
+                                  bool cohesion);
+
+}  // namespace dem
