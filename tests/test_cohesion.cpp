@@ -1,7 +1,8 @@
 // Cohesion (contact/cohesion.hpp): a disc bonded under a fixed ceiling hangs while its weight
 // is below the bond's strength and separates when it exceeds it; the load is raised slowly (the
 // test ramps gravity), so the bond must break at m g = C (within 1 %). The same for a disc
-// hanging from another disc, and a bonded pair's energy balance closes.
+// hanging from another disc, and a bonded pair's energy balance closes. (A changing gravity
+// does work the energy account does not book, so these runs switch the energy guard off.)
 #include <catch2/catch.hpp>
 
 #include "helpers.hpp"
@@ -11,6 +12,12 @@ using namespace dem;
 
 namespace {
 constexpr double kR = 0.01, kRho = 2500, kKn = 1e6;
+
+SimulationOptions unguarded() {
+  SimulationOptions o;
+  o.guard_every = 0;
+  return o;
+}
 
 Material cohesive(double c, double e = 0.2) {
   Material m = test::material(kRho, kKn, 0.5, e);
@@ -42,11 +49,11 @@ TEST_CASE("cohesion: a disc hangs from a ceiling until its weight exceeds the st
           "[cohesion]") {
   const double mass = kRho * kPi * kR * kR, c = 20.0;  // breaks at g = C / m = 25.5 m/s^2
   Scene s;
-  s.settings.gravity = {0, 0};
+  s.settings.gravity = {0, -1e-9};  // (nonzero: the force stage then applies gravity)
   s.add_material(cohesive(c));
   test::segment(s, {-0.1, 0.0}, {0.1, 0.0});
   const int d = test::disc(s, 0.0, -kR + 1e-7, kR);  // just touching: the bond forms
-  Simulation sim(s);
+  Simulation sim(s, unguarded());
   REQUIRE(sim.margin() >= 2 * c / kKn);
   SECTION("it hangs at a steady load below the strength") {
     const double g = 0.95 * c / mass;  // reached in 0.2 s (a sudden load would overshoot)
@@ -73,13 +80,13 @@ TEST_CASE("cohesion: a disc hanging from another disc parts at its own strength"
   // sets the disc-disc bond's strength (mixed pairs take the smaller cohesion).
   const double mass = kRho * kPi * kR * kR, c_weak = 10.0;
   Scene s;
-  s.settings.gravity = {0, 0};
+  s.settings.gravity = {0, -1e-9};  // (nonzero: the force stage then applies gravity)
   s.add_material(cohesive(1000.0));
   s.add_material(cohesive(c_weak));
   test::segment(s, {-0.1, 0.0}, {0.1, 0.0});
   test::disc(s, 0.0, -kR + 1e-7, kR);
   const int lower = test::disc(s, 0.0, -3 * kR + 2e-7, kR, {}, 1);
-  Simulation sim(s);
+  Simulation sim(s, unguarded());
   const double g = breaking_gravity(sim, lower, 10.0, 5.0);
   CHECK(g * mass == Approx(c_weak).epsilon(0.01));
   CHECK(sim.contact_count() == 1);  // the upper disc still hangs from the ceiling
@@ -97,6 +104,7 @@ TEST_CASE("cohesion: without it the same disc falls at once; with it, energy is 
 
   Scene b = s;
   b.materials[0] = cohesive(20.0, 1.0);  // no dashpot: an elastic bond oscillates
+  b.settings.dt = 5e-6;  // omega dt = 0.006: velocity Verlet's energy error (omega dt)^2 / 8 is 4e-6
   Simulation sim(b);
   sim.run(static_cast<std::uint64_t>(0.2 / sim.dt()));
   REQUIRE(sim.contact_count() == 1);

@@ -121,8 +121,12 @@ TEST_CASE("fluid: a moving fluid carries a neutrally buoyant disc at its speed",
   f.velocity = {0.3, 0.0};
   f.drag = DragLaw::Linear;
   f.viscosity = 1.0;
-  Simulation sim(fluid_scene(1000, 0.01, f, 0.5));
-  sim.run(static_cast<std::uint64_t>(2.0 / sim.dt()));
+  // The fluid's work is booked with the force at the end of each drift (first order in dt):
+  // dt / tau = 1e-4 for the drag's relaxation time tau = m / (k mu L) = 0.025 s.
+  Scene s = fluid_scene(1000, 0.01, f, 0.5);
+  s.settings.dt = 2.5e-6;
+  Simulation sim(s);
+  sim.run(static_cast<std::uint64_t>(0.5 / sim.dt()));
   CHECK(sim.blocks().vx[0] == Approx(0.3).epsilon(1e-6));
   // Energy: the fluid's work shows as boundary work, its drag as dissipation; the sum closes.
   const Energy e = sim.energy(), e0 = sim.world().s.start_energy;

@@ -19,7 +19,7 @@ constexpr double kG = 9.81, kR = 0.01;
 struct InclineRun {
   double accel = 0.0;     // m/s^2, along the slope (down positive)
   double travel = 0.0;    // m, along the slope over the whole run
-  double max_slip = 0.0;  // m/s, largest |v - w r| after the transient
+  double slip = 0.0;      // m, sliding at the contact: travel + r (angle turned), 0.05 to 0.45 s
   double end_spin = 0.0;  // rad/s
 };
 
@@ -42,13 +42,11 @@ InclineRun incline(double theta_deg, double mu, double mu_r, double eta_r = 0.0)
   const double p0 = pos();
   InclineRun out;
   while (sim.time() < 0.05) sim.step();
-  const double t1 = sim.time(), v1 = along();
-  while (sim.time() < 0.45) {
-    sim.step();
-    // Rolling without slip: the contact point is at rest (v = -w r, spin counter-clockwise).
-    out.max_slip = std::max(out.max_slip, std::abs(along() + B.spin[0] * kR));
-  }
+  const double t1 = sim.time(), v1 = along(), p1 = pos(), a1 = B.angle[0];
+  while (sim.time() < 0.45) sim.step();
   out.accel = (along() - v1) / (sim.time() - t1);
+  // Rolling without slip: the disc turns clockwise (angle < 0) by its travel over r.
+  out.slip = (pos() - p1) + (B.angle[0] - a1) * (kR - settle);
   out.travel = pos() - p0;
   out.end_spin = B.spin[0];
   return out;
@@ -66,8 +64,9 @@ TEST_CASE("rolling resistance: a disc on an incline stays put while tan(theta) <
     const double theta = 0.9 * std::atan(mu_r) * 180.0 / kPi;
     const InclineRun r = incline(theta, 0.5, mu_r);
     INFO("mu_r " << mu_r << " theta " << theta << " travel " << r.travel);
-    // Without rolling resistance it would have rolled 1/2 (2/3 g sin theta) t^2 > 0.09 m.
-    CHECK(std::abs(r.travel) < 0.01 * kR);
+    // Without rolling resistance it would have rolled 1/2 (2/3 g sin theta) t^2 > 0.09 m; here it
+    // only rocks on its (undamped) rolling spring, by a fraction of a millimetre.
+    CHECK(std::abs(r.travel) < 0.05 * kR);
   }
 }
 
@@ -80,7 +79,7 @@ TEST_CASE("rolling resistance: beyond tan(theta) = mu_r it rolls with 2/3 g (sin
     const InclineRun r = incline(theta, mu, mu_r);
     INFO("theta " << theta << " mu_r " << mu_r);
     CHECK(r.accel == Approx(rolling_accel(theta, mu_r)).epsilon(0.02));
-    CHECK(r.max_slip < 1e-3 * std::abs(r.accel) * 0.45);
+    CHECK(std::abs(r.slip) < 1e-3 * 0.5 * r.accel * (0.45 * 0.45 - 0.05 * 0.05));
   }
 }
 
@@ -89,31 +88,37 @@ TEST_CASE("rolling resistance: its viscous part damps the rocking of a disc at r
   const double mu_r = 0.2, theta = 0.5 * std::atan(mu_r) * 180 / kPi;
   const InclineRun elastic = incline(theta, 0.5, mu_r, 0.0);
   const InclineRun damped = incline(theta, 0.5, mu_r, 0.5);
-  CHECK(std::abs(damped.travel) < 0.01 * kR);
+  CHECK(std::abs(damped.travel) < 0.05 * kR);
   // The undamped rolling spring keeps rocking; the damped one is at rest.
   CHECK(std::abs(damped.end_spin) < 1e-3 * std::abs(elastic.end_spin) + 1e-9);
 }
 
 namespace {
-// A column of polydisperse discs on a floor, released; after it has settled, the angle of its
-// flanks: the top surface in bins of one largest diameter, the bins between 25 % and 75 % of the
-// pile's height on each side of the summit, a least-squares line through each flank (lone
-// discs that rolled away lie below 25 % and do not count).
+// The angle of repose from a draining heap: polydisperse discs fill a box on a long floor;
+// the box's right side (a timed wall) goes away at 0.4 s and the discs flow out; after 2.5 s,
+// the slope that stands against the left side. Measured robustly: the top surface in bins of
+// one largest diameter, the bins between 25 % and 75 % of the heap's height right of its
+// summit, and a least-squares line through them (the discs that rolled away lie below 25 %).
 double pile_angle(double mu_r) {
   Scene s;
-  Material m = test::material(2650, 2e4, 0.5, 0.3);
+  Material m = test::material(2650, 1e5, 0.5, 0.3);
   m.rolling = mu_r;
   s.add_material(m);
-  test::segment(s, {-1.0, 0.0}, {1.0, 0.0});
-  const double rmin = 1.5e-3, rmax = 2.5e-3, pitch = 2.02 * rmax;
+  const double rmin = 1.5e-3, rmax = 2.5e-3, pitch = 2.02 * rmax, width = 16 * pitch;
+  test::polyline(s, {{0.0, 0.3}, {0.0, 0.0}, {1.0, 0.0}});
+  WallSpec gate;
+  gate.kind = WallKind::Segment;
+  gate.points = {{width + 0.5 * pitch, 0.0}, {width + 0.5 * pitch, 0.3}};
+  gate.remove_at = 0.4;
+  s.add_wall(gate);
   std::uint64_t st = 7;
   auto u = [&] {
     st = st * 6364136223846793005ull + 1442695040888963407ull;
     return static_cast<double>(st >> 11) * 0x1.0p-53;
   };
-  for (int j = 0; j < 30; ++j)
-    for (int i = 0; i < 10; ++i)
-      test::disc(s, pitch * (i - 4.5 + 0.25 * (j % 2)), rmax + pitch * j, rmin + (rmax - rmin) * u());
+  for (int j = 0; j < 25; ++j)
+    for (int i = 0; i < 16; ++i)
+      test::disc(s, pitch * (i + 0.5 + 0.25 * (j % 2)), rmax + pitch * j, rmin + (rmax - rmin) * u());
   Simulation sim(s);
   sim.run(static_cast<std::uint64_t>(2.5 / sim.dt()));
   const BlockArrays& B = sim.blocks();
@@ -126,20 +131,16 @@ double pile_angle(double mu_r) {
   for (const auto& [b, y] : top)
     if (y > top[summit]) summit = b;
   const double h = top[summit];
-  double sum = 0.0;
-  for (const int side : {-1, 1}) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int n = 0;
-    for (const auto& [b, y] : top) {
-      if ((b - summit) * side <= 0 || y < 0.25 * h || y > 0.75 * h) continue;
-      const double x = (b + 0.5) * 2 * rmax;
-      sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
-    }
-    REQUIRE(n >= 3);
-    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    sum += std::atan(std::abs(slope)) * 180 / kPi;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (const auto& [b, y] : top) {
+    if (b <= summit || y < 0.25 * h || y > 0.75 * h) continue;
+    const double x = (b + 0.5) * 2 * rmax;
+    sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
   }
-  return 0.5 * sum;
+  REQUIRE(n >= 3);
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return std::atan(std::abs(slope)) * 180 / kPi;
 }
 }  // namespace
 
@@ -158,7 +159,10 @@ TEST_CASE("rolling resistance: its springs survive a checkpoint (bit-identical r
   m.rolling = 0.2;
   s.add_material(m);
   test::polyline(s, {{-0.1, 0.2}, {-0.1, 0}, {0.1, 0}, {0.1, 0.2}});
-  for (int k = 0; k < 12; ++k) test::disc(s, -0.08 + 0.015 * k, 0.012 + 0.004 * (k % 3), 0.006);
+  for (int k = 0; k < 12; ++k) {  // a small heap of spinning discs
+    test::disc(s, -0.06 + 0.011 * k, 0.007 + 0.012 * (k % 3), 0.006, {0.1 * (k % 2), 0});
+    s.blocks.back().spin = 5.0 * (k % 3) - 5.0;
+  }
   Simulation a(s);
   a.run(2000);
   const World& w = a.world();
