@@ -140,9 +140,7 @@ TEST_CASE("effects: meaningless combinations are refused, naming both keys", "[e
 
 TEST_CASE("effects: a scene with all of them restarts bit-identically from a checkpoint",
           "[effects]") {
-  // (A moving wall is left out: a restart rebuilds its pieces as x0 + offset, which differs in
-  // the last bits from the running sum of v dt; see docs/effects.md.)
-  Scene s = pile_with_plate({0, 0});
+  Scene s = pile_with_plate({0.02, 0});
   s.materials[0].rolling = 0.2, s.materials[0].cohesion = 0.05;
   s.materials[0].rolling_damping = 0.1;
   FluidSpec f;

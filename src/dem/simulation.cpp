@@ -184,6 +184,9 @@ void Simulation::build(State* restored) {
       w.s.wall_contacts.mr.assign(w.s.wall_contacts.size(), 0.0);
   }
   w.walls = compile_walls(sc.walls, 2.0 * w.r_max + w.margin, w.r_min);
+  if (std::any_of(sc.walls.begin(), sc.walls.end(),
+                  [](const WallSpec& ws) { return ws.velocity.x != 0.0 || ws.velocity.y != 0.0; }))
+    w.base_walls = w.walls;  // moving walls are placed at base + offset (effects/wall_motion.cpp)
   if (!restored) {
     w.s.wall_offset.assign(sc.walls.size(), Vec2{});
     w.s.wall_alive.assign(sc.walls.size(), 1);

@@ -53,6 +53,7 @@ struct World {
   Scene scene;                     // the description (materials, settings, initial specs)
   PairTable table;
   WallPieces walls;                // compiled walls (positions follow wall_offset)
+  WallPieces base_walls;           // as compiled, before any offset (only with moving walls)
   State s;
   double dt = 0.0;                 // s
   double critical_dt = 0.0;        // s, at build

@@ -23,8 +23,9 @@ void MovingWalls::run(World& w) {
     const Vec2 v = w.walls.wall_velocity[id];
     if (v.x == 0.0 && v.y == 0.0) continue;
     const Vec2 d = v * w.dt;
-    translate_wall(w.walls, static_cast<int>(id), d);
     w.s.wall_offset[id] += d;
+    // x0 + offset (not a running sum of moves), exactly as a restart rebuilds it.
+    place_wall(w.walls, w.base_walls, static_cast<int>(id), w.s.wall_offset[id]);
     vmax = std::max(vmax, norm(v));
   }
   w.travel += vmax * w.dt;

@@ -1,7 +1,8 @@
 // Time-dependent walls: stages that exist only when some wall moves or has a removal time.
-// - MovingWalls: translates each moving wall by v dt per step (exactly as prescribed, whatever
-//   the contact forces) and books the work it does on the blocks as boundary work; the walls'
-//   travel consumes the search margin like the blocks' does.
+// - MovingWalls: moves each moving wall by v dt per step (exactly as prescribed, whatever the
+//   contact forces), placing it at its compiled position + its offset so that a restart from
+//   a checkpoint rebuilds it bit-identically; books the work it does on the blocks as boundary
+//   work; the walls' travel consumes the search margin like the blocks' does.
 // - TimedWalls: removes a wall (a gate) when the time reaches its `remove_at`.
 #pragma once
 #include "stage.hpp"

@@ -216,4 +216,18 @@ void translate_wall(WallPieces& wp, int w, Vec2 d) {
     if (c.wall == w) c.p += d;
 }
 
+void place_wall(WallPieces& wp, const WallPieces& base, int w, Vec2 offset) {
+  for (std::size_t k = 0; k < wp.pieces.size(); ++k) {
+    WallPiece& p = wp.pieces[k];
+    if (p.wall != w) continue;
+    const WallPiece& q = base.pieces[k];
+    p.a = q.a + offset, p.b = q.b + offset, p.la = q.la + offset, p.lb = q.lb + offset;
+    p.center = q.center + offset;
+  }
+  for (std::size_t k = 0; k < wp.wall_lines[w].size(); ++k)
+    wp.wall_lines[w][k] = base.wall_lines[w][k] + offset;
+  for (std::size_t k = 0; k < wp.corners.size(); ++k)
+    if (wp.corners[k].wall == w) wp.corners[k].p = base.corners[k].p + offset;
+}
+
 }  // namespace dem

@@ -76,5 +76,8 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
 
 // Translates every piece of wall `w` by d.
 void translate_wall(WallPieces& wp, int w, Vec2 d);
+// Places wall `w` at `base` (the walls as compiled) + offset: the same arithmetic as compiling
+// and then translating by the offset, so a restart from a checkpoint rebuilds it bit-identically.
+void place_wall(WallPieces& wp, const WallPieces& base, int w, Vec2 offset);
 
 }  // namespace dem
