@@ -5,6 +5,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QProgressBar>
+#include <QStringList>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -84,10 +85,14 @@ void InfoPanel::showFrame(const Frame& f, int tracked) {
 
   // Shares by category, and what building frames costs the worker.
   std::map<QString, double> secs;
+  std::map<QString, QStringList> stages;  // each category's stages, for its bar's tooltip
   double total = f.publish_seconds;
   for (const dem::StageProfile& s : f.profile) {
     secs[QString::fromStdString(s.category)] += s.seconds;
     total += s.seconds;
+    const double ms = f.step > 0 ? 1e3 * s.seconds / static_cast<double>(f.step) : 0.0;
+    stages[QString::fromStdString(s.category)]
+        << tr("%1: %2 ms per step").arg(QString::fromStdString(s.name)).arg(ms, 0, 'g', 3);
   }
   secs[tr("frame publishing")] = f.publish_seconds;
   for (const auto& [name, s] : secs) {
@@ -102,7 +107,9 @@ void InfoPanel::showFrame(const Frame& f, int tracked) {
     bar->setValue(static_cast<int>(std::lround(1000 * share)));
     const double per_step = f.step > 0 ? 1e3 * s / static_cast<double>(f.step) : 0.0;
     bar->setFormat(QStringLiteral("%1  %2%").arg(name).arg(100 * share, 0, 'f', 1));
-    bar->setToolTip(tr("%1 ms per step").arg(per_step, 0, 'g', 3));
+    QString tip = tr("%1 ms per step").arg(per_step, 0, 'g', 3);
+    if (stages.count(name)) tip += QStringLiteral("\n") + stages[name].join(QStringLiteral("\n"));
+    bar->setToolTip(tip);
   }
 
   const int k = tracked >= 0 ? f.index_of(tracked) : -1;
