@@ -69,8 +69,13 @@ int main(int argc, char** argv) {
          f.level = 0.5 * top;  // half the pile submerged, some discs cut by the surface
          s.set_fluid(f);
        }},
-      {"moving wall", [](dem::Scene& s) { s.walls[0].velocity = {0.0, 0.0}; },
-       [](dem::Scene& s) { s.walls[0].velocity = {1e-3, 0.0}; }},  // the box moves sideways
+      {"moving wall",
+       [](dem::Scene& s) {
+         s.walls[0].velocity = {0.0, 0.0};
+       },
+       [](dem::Scene& s) {
+         s.walls[0].velocity = {1e-3, 0.0};
+       }},  // the box moves sideways
   };
 
   std::printf("%d discs, %d steps, %d thread(s), best (median) of %d interleaved runs\n", n, steps,
@@ -96,8 +101,8 @@ int main(int argc, char** argv) {
       std::sort(v.begin(), v.end());
       return v[v.size() / 2];
     };
-    std::printf("| %s | %.2f (%.2f) | %.2f (%.2f) | %.2f (%.2f) | %s |\n", e.name, best(ra), median(ra),
-                best(rb), median(rb), best(rc), median(rc), ha == hb ? "yes" : "NO");
+    std::printf("| %s | %.2f (%.2f) | %.2f (%.2f) | %.2f (%.2f) | %s |\n", e.name, best(ra),
+                median(ra), best(rb), median(rb), best(rc), median(rc), ha == hb ? "yes" : "NO");
     std::fflush(stdout);
     stage_lines.push_back(std::string(e.name) + ": (a) " + stages_a + "; (c) " + stages_c);
   }

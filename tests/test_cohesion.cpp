@@ -74,8 +74,7 @@ TEST_CASE("cohesion: a disc hangs from a ceiling until its weight exceeds the st
   }
 }
 
-TEST_CASE("cohesion: a disc hanging from another disc parts at its own strength",
-          "[cohesion]") {
+TEST_CASE("cohesion: a disc hanging from another disc parts at its own strength", "[cohesion]") {
   // The ceiling holds the upper disc firmly (strong material); the lower disc's weaker material
   // sets the disc-disc bond's strength (mixed pairs take the smaller cohesion).
   const double mass = kRho * kPi * kR * kR, c_weak = 10.0;
@@ -104,7 +103,8 @@ TEST_CASE("cohesion: without it the same disc falls at once; with it, energy is 
 
   Scene b = s;
   b.materials[0] = cohesive(20.0, 1.0);  // no dashpot: an elastic bond oscillates
-  b.settings.dt = 5e-6;  // omega dt = 0.006: velocity Verlet's energy error (omega dt)^2 / 8 is 4e-6
+  b.settings.dt =
+      5e-6;  // omega dt = 0.006: velocity Verlet's energy error (omega dt)^2 / 8 is 4e-6
   Simulation sim(b);
   sim.run(static_cast<std::uint64_t>(0.2 / sim.dt()));
   REQUIRE(sim.contact_count() == 1);

@@ -4,7 +4,6 @@
 // meaningless combinations are refused at the line of the script that makes them, naming both
 // keys; effect scenes restart bit-identically from checkpoints.
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <string>
 
@@ -73,8 +72,7 @@ TEST_CASE("moving walls: a plate pushed into a pile moves exactly as prescribed"
   CHECK(sim.energy().boundary_work > 0.0);
 }
 
-TEST_CASE("effects: a zero coefficient is the same run as no mention, and no stage",
-          "[effects]") {
+TEST_CASE("effects: a zero coefficient is the same run as no mention, and no stage", "[effects]") {
   Scene base = pile_with_plate({0, 0});
   Scene zero = base;
   zero.materials[0].rolling = 0.0, zero.materials[0].cohesion = 0.0;
@@ -116,16 +114,16 @@ TEST_CASE("effects: meaningless combinations are refused, naming both keys", "[e
                  "scene:fluid { level = 1 }\n")
             .find("fx.lua:2: the fluid's surface is the line y = level, so gravity must point "
                   "along -y") == 0);
-  CHECK(error_of(head + "scene:fluid { level = 1, drag = \"stokes\" }")
-            .find("fx.lua:3:") == 0);
-  CHECK(error_of(head + "scene:fluid { level = 1, drag = \"linear\", cd = 1 }")
-            .find("fx.lua:3:") == 0);
+  CHECK(error_of(head + "scene:fluid { level = 1, drag = \"stokes\" }").find("fx.lua:3:") == 0);
+  CHECK(error_of(head + "scene:fluid { level = 1, drag = \"linear\", cd = 1 }").find("fx.lua:3:") ==
+        0);
   CHECK(error_of(head + "scene:fluid { level = 1, densty = 1 }").find("densty") !=
         std::string::npos);
   // And a valid fluid reaches the scene.
   const auto r = sand::lua::run_string(
-      head + "scene:fluid { level = 0.5, density = 1100, viscosity = 0.01, velocity = {1, 0},\n"
-             "              drag = \"combined\", cd = 1.0, linear = 10 }\nreturn scene\n",
+      head +
+          "scene:fluid { level = 0.5, density = 1100, viscosity = 0.01, velocity = {1, 0},\n"
+          "              drag = \"combined\", cd = 1.0, linear = 10 }\nreturn scene\n",
       "fx.lua", {});
   REQUIRE(r.scene);
   REQUIRE(r.scene->fluid);

@@ -2,9 +2,8 @@
 // tan(theta) < mu_r and rolls with a = 2/3 g (sin theta - mu_r cos theta) beyond (within 2 %,
 // no slip while tan(theta) <= 3 mu - 2 mu_r); a column of discs collapses into a steeper pile
 // with rolling resistance than without; the rolling springs survive a checkpoint.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <map>
 
@@ -83,8 +82,7 @@ TEST_CASE("rolling resistance: beyond tan(theta) = mu_r it rolls with 2/3 g (sin
   }
 }
 
-TEST_CASE("rolling resistance: its viscous part damps the rocking of a disc at rest",
-          "[rolling]") {
+TEST_CASE("rolling resistance: its viscous part damps the rocking of a disc at rest", "[rolling]") {
   const double mu_r = 0.2, theta = 0.5 * std::atan(mu_r) * 180 / kPi;
   const InclineRun elastic = incline(theta, 0.5, mu_r, 0.0);
   const InclineRun damped = incline(theta, 0.5, mu_r, 0.5);
@@ -118,7 +116,8 @@ double pile_angle(double mu_r) {
   };
   for (int j = 0; j < 25; ++j)
     for (int i = 0; i < 16; ++i)
-      test::disc(s, pitch * (i + 0.5 + 0.25 * (j % 2)), rmax + pitch * j, rmin + (rmax - rmin) * u());
+      test::disc(s, pitch * (i + 0.5 + 0.25 * (j % 2)), rmax + pitch * j,
+                 rmin + (rmax - rmin) * u());
   Simulation sim(s);
   sim.run(static_cast<std::uint64_t>(2.5 / sim.dt()));
   const BlockArrays& B = sim.blocks();
@@ -167,7 +166,8 @@ TEST_CASE("rolling resistance: its springs survive a checkpoint (bit-identical r
   a.run(2000);
   const World& w = a.world();
   bool loaded = false;
-  for (std::size_t p = 0; p < w.s.pairs.size(); ++p) loaded |= w.s.pairs.active[p] && w.s.pairs.mr[p] != 0.0;
+  for (std::size_t p = 0; p < w.s.pairs.size(); ++p)
+    loaded |= w.s.pairs.active[p] && w.s.pairs.mr[p] != 0.0;
   for (std::size_t k = 0; k < w.s.wall_contacts.size(); ++k)
     loaded |= w.s.wall_contacts.active[k] && w.s.wall_contacts.mr[k] != 0.0;
   REQUIRE(loaded);

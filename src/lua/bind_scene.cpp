@@ -139,10 +139,9 @@ int scene_new(lua_State* L) {
 
 int scene_material(lua_State* L) {
   SceneBox& sb = check_scene(L, 1, "scene:material");
-  const TableArgs a(
-      L, 2, "scene:material",
-      {"name", "density", "kn", "kt", "friction", "restitution", "rolling", "cohesion",
-       "rolling_damping"});
+  const TableArgs a(L, 2, "scene:material",
+                    {"name", "density", "kn", "kt", "friction", "restitution", "rolling",
+                     "cohesion", "rolling_damping"});
   dem::Material m;
   m.name = a.string("name", "");
   if (!m.name.empty() && sb.scene->find_material(m.name) >= 0)
@@ -345,13 +344,17 @@ int scene_tostring(lua_State* L) {
 }  // namespace
 
 void register_scene(lua_State* L, int module) {
-  static const luaL_Reg methods[] = {
-      {"material", guarded<scene_material>}, {"segment", guarded<scene_segment>},
-      {"polyline", guarded<scene_polyline>}, {"arc", guarded<scene_arc>},
-      {"spline", guarded<scene_spline>},     {"disc", guarded<scene_disc>},
-      {"polygon", guarded<scene_polygon>},   {"simulate", guarded<scene_simulate>},
-      {"counts", guarded<scene_counts>},     {"fluid", guarded<scene_fluid>},
-      {nullptr, nullptr}};
+  static const luaL_Reg methods[] = {{"material", guarded<scene_material>},
+                                     {"segment", guarded<scene_segment>},
+                                     {"polyline", guarded<scene_polyline>},
+                                     {"arc", guarded<scene_arc>},
+                                     {"spline", guarded<scene_spline>},
+                                     {"disc", guarded<scene_disc>},
+                                     {"polygon", guarded<scene_polygon>},
+                                     {"simulate", guarded<scene_simulate>},
+                                     {"counts", guarded<scene_counts>},
+                                     {"fluid", guarded<scene_fluid>},
+                                     {nullptr, nullptr}};
   make_type(L, kSceneMeta, methods, guarded<scene_index>, guarded<scene_newindex>, scene_tostring,
             true);
   luaL_getmetatable(L, kSceneMeta);

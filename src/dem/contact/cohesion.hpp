@@ -43,15 +43,15 @@ inline CohesiveOut cohesive_law(const PairParams& pp, double cn, double delta, d
 // contact_dissipation, with the normal spring's energy 1/2 kn delta^2 on both sides of zero
 // while bonded, and none once it broke (released: dissipated).
 inline double cohesive_dissipation(const PairParams& pp, double fn_old, double fn_new,
-                                   double ft_old, double ft_new, double delta, double vn,
-                                   double vt, double dt, bool bonded_now, bool friction) {
+                                   double ft_old, double ft_new, double delta, double vn, double vt,
+                                   double dt, bool bonded_now, bool friction) {
   const double dd = -vn * dt;
   const double d_old = delta - dd;
   const double e_new = bonded_now ? 0.5 * pp.kn * delta * delta : 0.0;
   double diss = 0.5 * (fn_old + fn_new) * dd + 0.5 * pp.kn * d_old * d_old - e_new;
   if (friction)
-    diss += -0.5 * (ft_old + ft_new) * vt * dt -
-            0.5 * (ft_new * ft_new - ft_old * ft_old) * pp.inv_kt;
+    diss +=
+        -0.5 * (ft_old + ft_new) * vt * dt - 0.5 * (ft_new * ft_new - ft_old * ft_old) * pp.inv_kt;
   return diss;
 }
 

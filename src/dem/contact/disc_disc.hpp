@@ -63,9 +63,11 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
     bool touching;
     if constexpr (kCohesion) {
       if (P.active[p] && pp.cohesion > 0.0) {  // bonded: may pull, up to the strength
-        const CohesiveOut c = cohesive_law<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
+        const CohesiveOut c =
+            cohesive_law<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
         f.fn = c.fn, f.ft = c.ft, touching = c.bonded;
-        diss += cohesive_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt, c.bonded, kFriction);
+        diss += cohesive_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt,
+                                     c.bonded, kFriction);
       } else {
         f = linear_cundall<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
         touching = f.fn > 0.0 || delta > 0.0;
@@ -89,7 +91,8 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
             const double cj = 1.0 / B.inv_inertia[j] + B.mass[j] * b.radius * b.radius;
             inertia_r = ci * cj / (ci + cj);
           }
-          const RollingOut r = rolling_resistance(pp, r_eff, f.fn, a.spin - b.spin, P.mr[p], inertia_r, dt);
+          const RollingOut r =
+              rolling_resistance(pp, r_eff, f.fn, a.spin - b.spin, P.mr[p], inertia_r, dt);
           diss += r.dissipated;
           P.mr[p] = r.spring, mi = r.moment;
         } else {
@@ -107,7 +110,8 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
     }
     ++contacts;
     if constexpr (kRolling)
-      P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft + mi, -lj * f.ft - mi};
+      P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft + mi,
+                    -lj * f.ft - mi};
     else
       P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft, -lj * f.ft};
   }

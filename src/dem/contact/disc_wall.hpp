@@ -73,9 +73,11 @@ void disc_wall_range(const BlockArrays& B, WallContacts& C, const WallPieces& W,
     bool touching;
     if constexpr (kCohesion) {
       if (C.active[k] && pp.cohesion > 0.0) {  // bonded (cohesion.hpp)
-        const CohesiveOut c = cohesive_law<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
+        const CohesiveOut c =
+            cohesive_law<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
         f.fn = c.fn, f.ft = c.ft, touching = c.bonded;
-        diss += cohesive_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt, c.bonded, kFriction);
+        diss += cohesive_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt,
+                                     c.bonded, kFriction);
       } else {
         f = linear_cundall<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
         touching = f.fn > 0.0 || delta > 0.0;
@@ -92,7 +94,8 @@ void disc_wall_range(const BlockArrays& B, WallContacts& C, const WallPieces& W,
     if constexpr (kRolling) {
       if (pp.rolling > 0.0) {
         if (touching) {
-          const double inertia_r = pp.rolling_damping > 0.0 ? 1.0 / B.inv_inertia[b] + B.mass[b] * r * r : 0.0;
+          const double inertia_r =
+              pp.rolling_damping > 0.0 ? 1.0 / B.inv_inertia[b] + B.mass[b] * r * r : 0.0;
           const RollingOut ro = rolling_resistance(pp, r, f.fn, B.spin[b], C.mr[k], inertia_r, dt);
           diss += ro.dissipated;
           C.mr[k] = ro.spring, mr = ro.moment;

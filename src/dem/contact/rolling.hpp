@@ -21,9 +21,9 @@
 namespace dem {
 
 struct RollingOut {
-  double spring = 0.0;       // N m, new spring moment (history)
-  double moment = 0.0;       // N m, on block i (spring + dashpot)
-  double dissipated = 0.0;   // J, this step
+  double spring = 0.0;      // N m, new spring moment (history)
+  double moment = 0.0;      // N m, on block i (spring + dashpot)
+  double dissipated = 0.0;  // J, this step
 };
 
 inline double rolling_stiffness(const PairParams& pp, double r_eff) {

@@ -15,14 +15,19 @@ namespace {
 void require(bool ok, const std::string& what, const std::string& key) {
   if (!ok) throw SceneError(what, key);
 }
-bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool finite(Vec2 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y);
+}
 }  // namespace
 
 const char* to_string(DragLaw d) {
   switch (d) {
-    case DragLaw::Quadratic: return "quadratic";
-    case DragLaw::Linear: return "linear";
-    case DragLaw::Combined: return "combined";
+    case DragLaw::Quadratic:
+      return "quadratic";
+    case DragLaw::Linear:
+      return "linear";
+    case DragLaw::Combined:
+      return "combined";
   }
   return "?";
 }
@@ -40,12 +45,14 @@ void check_block_effects(const Scene& sc, const BlockSpec& b) {
     return;
   const Material& m = sc.materials[b.material];
   require(m.rolling == 0.0,
-          "material '" + m.name + "' has rolling > 0 (key 'rolling'), but rolling resistance acts "
-          "on discs only: a polygon resists rolling by its shape",
+          "material '" + m.name +
+              "' has rolling > 0 (key 'rolling'), but rolling resistance acts "
+              "on discs only: a polygon resists rolling by its shape",
           "material");
   require(m.cohesion == 0.0,
-          "material '" + m.name + "' has cohesion > 0 (key 'cohesion'), but cohesion acts on "
-          "discs only, not on polygons",
+          "material '" + m.name +
+              "' has cohesion > 0 (key 'cohesion'), but cohesion acts on "
+              "discs only, not on polygons",
           "material");
 }
 

@@ -22,9 +22,9 @@ struct FluidSpec {
   double viscosity = 1e-3;  // Pa s, dynamic viscosity
   Vec2 velocity;            // m/s, the fluid's (uniform) velocity
   DragLaw drag = DragLaw::Quadratic;
-  double cd = 1.2;          // drag coefficient of the quadratic law (circular cylinder)
+  double cd = 1.2;                     // drag coefficient of the quadratic law (circular cylinder)
   double linear = 12.566370614359172;  // k of the linear law (4 pi, Lamb's cylinder factor)
-  int source_line = 0;      // script line of scene:fluid (for error messages)
+  int source_line = 0;                 // script line of scene:fluid (for error messages)
 };
 
 const char* to_string(DragLaw d);
