@@ -8,6 +8,8 @@
 #include <string>
 
 #include "helpers.hpp"
+#include "io/binary_io.hpp"
+#include "io/checkpoint.hpp"
 #include "script_runner.hpp"
 #include "world.hpp"
 
@@ -153,5 +155,34 @@ TEST_CASE("effects: a scene with all of them restarts bit-identically from a che
   CHECK(b.scene().materials[0].rolling_damping == 0.1);
   CHECK(b.effects() == a.effects());
   a.run(1500), b.run(1500);
+  CHECK(a.state_hash() == b.state_hash());
+}
+
+TEST_CASE("effects: a version 2 checkpoint (before the effects) still loads", "[effects]") {
+  Scene s = pile_with_plate({0, 0});
+  Simulation a(s);
+  a.run(200);
+  Scene sc = a.scene();
+  sc.blocks.clear();
+  const std::vector<char> bytes = io::encode_checkpoint(sc, a.world().s);
+  // Layout: magic (8), version (4), body length (8), body, checksum (8). The version 3 tail of
+  // the body: one material's rolling damping (8), no fluid (1), two empty rolling-history
+  // arrays (8 + 8). Version 2 is the body without it.
+  const std::size_t v3 = 8 + 1 + 8 + 8;
+  std::vector<char> body(bytes.begin() + 20, bytes.end() - 8 - v3);
+  io::Writer w;
+  for (char ch : {'S', 'A', 'N', 'D', 'C', 'K', '\0', '\0'}) w.pod(ch);
+  w.pod<std::uint32_t>(2), w.vec(body), w.pod<std::uint64_t>(io::fnv1a(body.data(), body.size()));
+  Scene rs;
+  State st;
+  io::decode_checkpoint(w.data(), rs, st);
+  CHECK(st.blocks.size() == s.blocks.size());
+  CHECK(!rs.fluid);
+  CHECK(st.pairs.mr.empty());
+  // And it runs on exactly as the original does.
+  io::write_file_atomic("test_effects_v2.sandck", w.data());
+  Simulation b = Simulation::read_checkpoint("test_effects_v2.sandck");
+  std::remove("test_effects_v2.sandck");
+  a.run(300), b.run(300);
   CHECK(a.state_hash() == b.state_hash());
 }
