@@ -102,9 +102,15 @@ TEST_CASE("effects: meaningless combinations are refused, naming both keys", "[e
   const std::string head =
       "local scene = sand.scene {}\n"
       "local rock = scene:material { density = 2650, kn = 1e6, rolling = 0.2, cohesion = 1 }\n";
-  CHECK(error_of(head + "scene:polygon { vertices = {{0,0},{1,0},{0,1}} }") ==
-        "fx.lua:3: material 'material1' has rolling > 0 (key 'rolling'), but rolling resistance "
-        "acts on discs only: a polygon resists rolling by its shape (key 'material')");
+  // A rolling (or cohesive) material that only polygons use acts on nothing: refused at
+  // simulate(); shared with a disc or a wall it is fine (polygon contacts ignore it).
+  CHECK(error_of(head + "scene:polygon { vertices = {{0,0},{1,0},{0,1}} }\nscene:simulate()\n") ==
+        "fx.lua:4: material 'material1' has rolling > 0 (key 'rolling') but only polygons use it "
+        "(key 'material'): rolling resistance acts on disc contacts only, a polygon resists "
+        "rolling by its shape (key 'rolling')");
+  CHECK(error_of(head + "scene:polygon { vertices = {{0,0},{1,0},{0,1}} }\n"
+                        "scene:segment { from = {-1, -1}, to = {2, -1} }\nscene:simulate()\n") ==
+        "no error");
   CHECK(error_of("local scene = sand.scene {}\n"
                  "scene:material { density = 2650, kn = 1e6, rolling_damping = 0.3 }\n") ==
         "fx.lua:2: rolling_damping > 0 needs rolling > 0 (it damps the rolling spring) (key "

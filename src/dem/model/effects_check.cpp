@@ -1,13 +1,15 @@
 // Effect checks: see effects_check.hpp. The rules, and why:
 // - rolling_damping > 0 needs rolling > 0 (a dashpot on a spring that does not exist).
 // - rolling and cohesion act on disc-disc and disc-wall contacts; the polygon contact law has
-//   neither (a polygon resists rolling by its shape), so a polygon whose material asks for
-//   them is refused rather than silently ignored.
+//   neither (a polygon resists rolling by its shape), so a material with them that only
+//   polygons use (no disc, no wall) would act on nothing: refused when the scene is simulated.
+//   (A material shared with discs or walls is fine: polygon contacts just ignore it.)
 // - the fluid: its surface is the line y = level, so gravity must point along -y; the linear
 //   (and combined) drag law is proportional to the viscosity, so it needs viscosity > 0.
 #include "model/effects_check.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace dem {
 
@@ -39,22 +41,35 @@ void check_material_effects(const Material& m) {
           "rolling_damping > 0 needs rolling > 0 (it damps the rolling spring)", "rolling_damping");
 }
 
-void check_block_effects(const Scene& sc, const BlockSpec& b) {
-  if (b.kind != BlockKind::Polygon || b.material < 0 ||
-      b.material >= static_cast<int>(sc.materials.size()))
-    return;
-  const Material& m = sc.materials[b.material];
-  require(m.rolling == 0.0,
-          "material '" + m.name +
-              "' has rolling > 0 (key 'rolling'), but rolling resistance acts "
-              "on discs only: a polygon resists rolling by its shape",
-          "material");
-  require(m.cohesion == 0.0,
-          "material '" + m.name +
-              "' has cohesion > 0 (key 'cohesion'), but cohesion acts on "
-              "discs only, not on polygons",
-          "material");
+namespace {
+// A material with rolling or cohesion that only polygons use: the coefficient would act on
+// nothing (a wall or a disc of that material makes it meaningful: it mixes into their contacts).
+void check_polygon_only(const Scene& sc) {
+  const std::size_t n = sc.materials.size();
+  std::vector<char> polygon(n, 0), other(n, 0);
+  for (const BlockSpec& b : sc.blocks)
+    if (b.material >= 0 && static_cast<std::size_t>(b.material) < n)
+      (b.kind == BlockKind::Polygon ? polygon : other)[b.material] = 1;
+  for (const WallSpec& w : sc.walls)
+    if (w.material >= 0 && static_cast<std::size_t>(w.material) < n) other[w.material] = 1;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!polygon[k] || other[k]) continue;
+    const Material& m = sc.materials[k];
+    require(
+        m.rolling == 0.0,
+        "material '" + m.name +
+            "' has rolling > 0 (key 'rolling') but only polygons use it "
+            "(key 'material'): rolling resistance acts on disc contacts only, a polygon resists "
+            "rolling by its shape",
+        "rolling");
+    require(m.cohesion == 0.0,
+            "material '" + m.name +
+                "' has cohesion > 0 (key 'cohesion') but only polygons use "
+                "it (key 'material'): cohesion acts on disc contacts only",
+            "cohesion");
+  }
 }
+}  // namespace
 
 void check_fluid(const Settings& s, const FluidSpec& f) {
   require(std::isfinite(f.level), "fluid level must be finite (m)", "level");
@@ -79,7 +94,7 @@ void check_fluid(const Settings& s, const FluidSpec& f) {
 
 void check_effects(const Scene& sc) {
   for (const Material& m : sc.materials) check_material_effects(m);
-  for (const BlockSpec& b : sc.blocks) check_block_effects(sc, b);
+  check_polygon_only(sc);
   if (sc.fluid) check_fluid(sc.settings, *sc.fluid);
 }
 

@@ -7,7 +7,6 @@
 namespace dem {
 
 void check_material_effects(const Material& m);
-void check_block_effects(const Scene& sc, const BlockSpec& b);
 void check_fluid(const Settings& s, const FluidSpec& f);
 // All of the above for a whole scene (Scene::validate calls it).
 void check_effects(const Scene& sc);

@@ -38,7 +38,6 @@ int Scene::add_block(BlockSpec b) {
   require(b.material >= 0 && b.material < static_cast<int>(materials.size()),
           "block material does not exist", "material");
   require(b.density < 0.0 || std::isfinite(b.density), "density must be finite", "density");
-  check_block_effects(*this, b);
   blocks.push_back(std::move(b));
   return static_cast<int>(blocks.size()) - 1;
 }
