@@ -180,3 +180,52 @@ TEST_CASE("rolling resistance: its springs survive a checkpoint (bit-identical r
   const Energy e0 = a.world().s.start_energy, e = a.energy();
   CHECK(std::abs(e.total() - e0.total()) < 1e-3 * (std::abs(e0.potential) + 1e-9));
 }
+
+TEST_CASE("rolling resistance: removing a block or a wall keeps the other springs in place",
+          "[rolling]") {
+  Scene s;
+  Material m = test::material(2500, 1e6, 0.5, 0.5);
+  m.rolling = 0.2;
+  s.add_material(m);
+  test::polyline(s, {{-0.1, 0.2}, {-0.1, 0}, {0.1, 0}, {0.1, 0.2}});
+  const int gate = test::segment(s, {0.045, 0.0}, {0.045, 0.2});
+  for (int k = 0; k < 12; ++k) {
+    test::disc(s, -0.06 + 0.009 * k, 0.007 + 0.012 * (k % 3), 0.006, {0.1 * (k % 2), 0});
+    s.blocks.back().spin = 5.0 * (k % 3) - 5.0;
+  }
+  Simulation sim(s);
+  sim.run(1500);
+  const World& w = sim.world();
+  const BlockArrays& B = w.s.blocks;
+  // Each contact's rolling spring by (block id, partner id or -1 - wall group).
+  auto springs = [&] {
+    std::map<std::pair<int, int>, double> out;
+    for (std::size_t p = 0; p < w.s.pairs.size(); ++p)
+      if (w.s.pairs.active[p]) out[{B.id[w.s.pairs.i[p]], B.id[w.s.pairs.j[p]]}] = w.s.pairs.mr[p];
+    for (std::size_t k = 0; k < w.s.wall_contacts.size(); ++k)
+      if (w.s.wall_contacts.active[k])
+        out[{B.id[w.s.wall_contacts.block[k]], -1 - w.s.wall_contacts.group[k]}] =
+            w.s.wall_contacts.mr[k];
+    return out;
+  };
+  const auto before = springs();
+  int loaded = 0;
+  for (const auto& [key, mr] : before) loaded += mr != 0.0 && key.first != 3 && key.second != 3;
+  REQUIRE(loaded >= 3);
+  sim.remove_block(3);
+  const auto after = springs();
+  for (const auto& [key, mr] : after) {
+    INFO("contact " << key.first << ", " << key.second);
+    REQUIRE(before.count(key) == 1);
+    CHECK(mr == before.at(key));
+  }
+  CHECK(after.size() + std::count_if(before.begin(), before.end(),
+                                     [](const auto& c) {
+                                       return c.first.first == 3 || c.first.second == 3;
+                                     }) ==
+        before.size());
+  sim.remove_wall(gate);
+  for (std::size_t k = 0; k < w.s.wall_contacts.size(); ++k)
+    if (!w.s.wall_contacts.active[k]) CHECK(w.s.wall_contacts.mr[k] == 0.0);
+  sim.run(500);
+}

@@ -44,6 +44,7 @@ void kill_wall(World& w, int id) {
     if (!C.active[k] || w.walls.groups[C.group[k]].wall != id) continue;
     w.s.energy.dissipated += wall_contact_strain(w, k);
     C.active[k] = 0, C.fn[k] = 0.0, C.ft[k] = 0.0;
+    if (C.rolling_history) C.mr[k] = 0.0;  // its rolling spring too (counted in the strain)
   }
   if (w.polygons) release_polygon_wall(w, id);
   w.s.wall_alive[id] = 0;

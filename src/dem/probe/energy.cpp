@@ -177,6 +177,7 @@ void remove_block_at(World& w, std::size_t k) {
     if (PP.i[p] == static_cast<int>(k) || PP.j[p] == static_cast<int>(k)) continue;
     PP.i[o] = PP.i[p], PP.j[o] = PP.j[p], PP.ft[o] = PP.ft[p], PP.cn[o] = PP.cn[p];
     PP.active[o] = PP.active[p], PP.fn[o] = PP.fn[p], PP.force[o] = PP.force[p];
+    if (PP.rolling_history) PP.mr[o] = PP.mr[p];
     fix(PP.i[o]), fix(PP.j[o]);
     ++o;
   }
@@ -189,6 +190,7 @@ void remove_block_at(World& w, std::size_t k) {
     CC.piece[o] = CC.piece[q], CC.ft[o] = CC.ft[q], CC.cn[o] = CC.cn[q], CC.active[o] = CC.active[q];
     CC.fn[o] = CC.fn[q], CC.fx[o] = CC.fx[q], CC.fy[o] = CC.fy[q], CC.tq[o] = CC.tq[q];
     CC.px[o] = CC.px[q], CC.py[o] = CC.py[q];
+    if (CC.rolling_history) CC.mr[o] = CC.mr[q];
     fix(CC.block[o]);
     ++o;
   }
