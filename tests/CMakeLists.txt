@@ -59,3 +59,8 @@ sand_lua_test(test_scene_writer unit)
 target_compile_definitions(test_scene_writer PRIVATE SAND_RUN="$<TARGET_FILE:sand-run>"
                            SAND_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(test_scene_writer sand-run)
+# Effects (issue 7): rolling resistance, cohesion, pore fluid, moving walls, checks.
+sand_test(test_rolling unit)
+sand_test(test_cohesion unit)
+sand_test(test_fluid unit)
+sand_lua_test(test_effects unit)

@@ -53,6 +53,7 @@ struct World {
   Scene scene;                     // the description (materials, settings, initial specs)
   PairTable table;
   WallPieces walls;                // compiled walls (positions follow wall_offset)
+  WallPieces base_walls;           // as compiled, before any offset (only with moving walls)
   State s;
   double dt = 0.0;                 // s
   double critical_dt = 0.0;        // s, at build
@@ -72,6 +73,7 @@ struct World {
   std::vector<double> chunk_diss;  // per fixed chunk of pairs
   std::vector<int> chunk_contacts;
   bool dashpot = false, friction = false;
+  bool rolling = false, cohesion = false;  // some pair has rolling resistance / cohesion
   bool warned_dt = false;
   // Polygons: set at build when the scene has any; the stages run no polygon code otherwise.
   bool polygons = false;

@@ -140,9 +140,9 @@ int scene_new(lua_State* L) {
 
 int scene_material(lua_State* L) {
   SceneBox& sb = check_scene(L, 1, "scene:material");
-  const TableArgs a(
-      L, 2, "scene:material",
-      {"name", "density", "kn", "kt", "friction", "restitution", "rolling", "cohesion"});
+  const TableArgs a(L, 2, "scene:material",
+                    {"name", "density", "kn", "kt", "friction", "restitution", "rolling",
+                     "cohesion", "rolling_damping"});
   dem::Material m;
   m.name = a.string("name", "");
   if (!m.name.empty() && sb.scene->find_material(m.name) >= 0)
@@ -155,6 +155,7 @@ int scene_material(lua_State* L) {
   m.restitution = a.number("restitution", m.restitution);
   m.rolling = a.number("rolling", m.rolling);
   m.cohesion = a.number("cohesion", m.cohesion);
+  m.rolling_damping = a.number("rolling_damping", m.rolling_damping);
   const int id = sb.scene->add_material(std::move(m));
   lua_pushinteger(L, id);
   return 1;
@@ -326,12 +327,17 @@ int scene_tostring(lua_State* L) {
 }  // namespace
 
 void register_scene(lua_State* L, int module) {
-  static const luaL_Reg methods[] = {
-      {"material", guarded<scene_material>}, {"segment", guarded<scene_segment>},
-      {"polyline", guarded<scene_polyline>}, {"arc", guarded<scene_arc>},
-      {"spline", guarded<scene_spline>},     {"disc", guarded<scene_disc>},
-      {"polygon", guarded<scene_polygon>},   {"simulate", guarded<scene_simulate>},
-      {"counts", guarded<scene_counts>},     {nullptr, nullptr}};
+  static const luaL_Reg methods[] = {{"material", guarded<scene_material>},
+                                     {"segment", guarded<scene_segment>},
+                                     {"polyline", guarded<scene_polyline>},
+                                     {"arc", guarded<scene_arc>},
+                                     {"spline", guarded<scene_spline>},
+                                     {"disc", guarded<scene_disc>},
+                                     {"polygon", guarded<scene_polygon>},
+                                     {"simulate", guarded<scene_simulate>},
+                                     {"counts", guarded<scene_counts>},
+                                     {"fluid", guarded<scene_fluid>},
+                                     {nullptr, nullptr}};
   make_type(L, kSceneMeta, methods, guarded<scene_index>, guarded<scene_newindex>, scene_tostring,
             true);
   luaL_getmetatable(L, kSceneMeta);

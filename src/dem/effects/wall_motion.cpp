@@ -23,8 +23,9 @@ void MovingWalls::run(World& w) {
     const Vec2 v = w.walls.wall_velocity[id];
     if (v.x == 0.0 && v.y == 0.0) continue;
     const Vec2 d = v * w.dt;
-    translate_wall(w.walls, static_cast<int>(id), d);
     w.s.wall_offset[id] += d;
+    // x0 + offset (not a running sum of moves), exactly as a restart rebuilds it.
+    place_wall(w.walls, w.base_walls, static_cast<int>(id), w.s.wall_offset[id]);
     vmax = std::max(vmax, norm(v));
   }
   w.travel += vmax * w.dt;
@@ -43,6 +44,7 @@ void kill_wall(World& w, int id) {
     if (!C.active[k] || w.walls.groups[C.group[k]].wall != id) continue;
     w.s.energy.dissipated += wall_contact_strain(w, k);
     C.active[k] = 0, C.fn[k] = 0.0, C.ft[k] = 0.0;
+    if (C.rolling_history) C.mr[k] = 0.0;  // its rolling spring too (counted in the strain)
   }
   if (w.polygons) release_polygon_wall(w, id);
   w.s.wall_alive[id] = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact/rolling.hpp"
 #include "world.hpp"
 
 namespace dem {
@@ -54,8 +55,13 @@ double pair_strain(const World& w, std::size_t p) {
   const int i = P.i[p], j = P.j[p];
   const PairParams& pp = w.table(B.material[i], B.material[j]);
   const double d = std::hypot(B.x[j] - B.x[i], B.y[j] - B.y[i]);
-  const double delta = std::max(0.0, B.radius[i] + B.radius[j] - d);
-  return 0.5 * pp.kn * delta * delta + 0.5 * P.ft[p] * P.ft[p] * pp.inv_kt;
+  // A cohesive bond's spring stores energy on both sides of touching (contact/cohesion.hpp).
+  const double raw = B.radius[i] + B.radius[j] - d;
+  const double delta = pp.cohesion > 0.0 ? raw : std::max(0.0, raw);
+  double e = 0.5 * pp.kn * delta * delta + 0.5 * P.ft[p] * P.ft[p] * pp.inv_kt;
+  if (P.rolling_history)
+    e += rolling_strain(pp, B.radius[i] * B.radius[j] / (B.radius[i] + B.radius[j]), P.mr[p]);
+  return e;
 }
 
 double wall_contact_strain(const World& w, std::size_t k) {
@@ -65,8 +71,11 @@ double wall_contact_strain(const World& w, std::size_t k) {
   const PairParams& pp =
       w.table(B.material[b], w.walls.wall_material[w.walls.groups[C.group[k]].wall]);
   const double d = std::hypot(B.x[b] - C.px[k], B.y[b] - C.py[k]);
-  const double delta = std::max(0.0, B.radius[b] - d);
-  return 0.5 * pp.kn * delta * delta + 0.5 * C.ft[k] * C.ft[k] * pp.inv_kt;
+  const double raw = B.radius[b] - d;
+  const double delta = pp.cohesion > 0.0 ? raw : std::max(0.0, raw);
+  double e = 0.5 * pp.kn * delta * delta + 0.5 * C.ft[k] * C.ft[k] * pp.inv_kt;
+  if (C.rolling_history) e += rolling_strain(pp, B.radius[b], C.mr[k]);
+  return e;
 }
 
 double block_energy(const World& w, std::size_t k) {
@@ -168,6 +177,7 @@ void remove_block_at(World& w, std::size_t k) {
     if (PP.i[p] == static_cast<int>(k) || PP.j[p] == static_cast<int>(k)) continue;
     PP.i[o] = PP.i[p], PP.j[o] = PP.j[p], PP.ft[o] = PP.ft[p], PP.cn[o] = PP.cn[p];
     PP.active[o] = PP.active[p], PP.fn[o] = PP.fn[p], PP.force[o] = PP.force[p];
+    if (PP.rolling_history) PP.mr[o] = PP.mr[p];
     fix(PP.i[o]), fix(PP.j[o]);
     ++o;
   }
@@ -180,6 +190,7 @@ void remove_block_at(World& w, std::size_t k) {
     CC.piece[o] = CC.piece[q], CC.ft[o] = CC.ft[q], CC.cn[o] = CC.cn[q], CC.active[o] = CC.active[q];
     CC.fn[o] = CC.fn[q], CC.fx[o] = CC.fx[q], CC.fy[o] = CC.fy[q], CC.tq[o] = CC.tq[q];
     CC.px[o] = CC.px[q], CC.py[o] = CC.py[q];
+    if (CC.rolling_history) CC.mr[o] = CC.mr[q];
     fix(CC.block[o]);
     ++o;
   }
