@@ -17,6 +17,10 @@ add_library(sand_dem STATIC
   effects/wall_motion.cpp
   integrate/leapfrog.cpp
   probe/energy.cpp
+  probe/station.cpp
+  probe/front.cpp
+  probe/probe_set.cpp
+  io/probe_csv.cpp
   io/checkpoint.cpp
   io/vtk_writer.cpp
   io/run_output.cpp

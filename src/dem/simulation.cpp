@@ -13,6 +13,7 @@
 #include "effects/damping.hpp"
 #include "effects/wall_motion.hpp"
 #include "integrate/leapfrog.hpp"
+#include "probe/probe_set.hpp"
 #include "search/search_stage.hpp"
 #include "world.hpp"
 
@@ -235,6 +236,12 @@ void Simulation::build(State* restored) {
   }
   stages_.push_back(std::make_unique<KickStage>());
   if (sc.settings.domain) stages_.push_back(std::make_unique<DomainStage>());
+  probes_.reset();
+  if (sc.probes.any()) {  // measurements: only when the scene declares some
+    validate_probes(sc);
+    probes_ = std::make_unique<ProbeSet>(sc.probes, w);
+    stages_.push_back(std::make_unique<ProbeStage>(*probes_));
+  }
 
   if (!restored) {
     // Forces at the initial positions, for the first half kick.
@@ -247,6 +254,7 @@ void Simulation::build(State* restored) {
     w.s.start_energy = compute_energy(w);
     w.s.peak_mechanical = w.s.start_energy.kinetic + w.s.start_energy.strain;
   }
+  if (probes_) probes_->sample(w);  // the first sample: the state at build
   last_good_ = std::make_unique<State>(w.s);
   last_good_walls_ = std::make_unique<WallPieces>(w.walls);
 }
@@ -401,6 +409,8 @@ std::vector<std::string> Simulation::effects() const {
   for (const auto& st : stages_) out.emplace_back(st->name());
   return out;
 }
+
+const ProbeSet* Simulation::probes() const { return probes_.get(); }
 
 std::vector<StageProfile> Simulation::profile() const {
   std::vector<StageProfile> out;

@@ -23,6 +23,7 @@ namespace dem {
 struct World;
 struct State;
 class Stage;
+class ProbeSet;
 
 struct ContactInfo {
   int a = -1, b = -1;   // block ids; for a wall contact, b is the wall id
@@ -75,6 +76,8 @@ class Simulation {
   std::vector<ContactInfo> contacts() const;
   std::vector<std::string> effects() const;  // the stages this step runs, in order
   std::vector<StageProfile> profile() const;
+  // The scene's probes and their samples (probe/probe_set.hpp); nullptr when it declares none.
+  const ProbeSet* probes() const;
   std::uint64_t state_hash() const;
   std::size_t memory_bytes() const;          // state + contact lists + search
 
@@ -101,6 +104,7 @@ class Simulation {
   std::unique_ptr<State> last_good_;
   std::unique_ptr<WallPieces> last_good_walls_;
   SimulationOptions opt_;
+  std::unique_ptr<ProbeSet> probes_;
 };
 
 }  // namespace dem

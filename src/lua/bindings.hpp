@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/scene.hpp"
+#include "probe/probe_set.hpp"
 #include "simulation.hpp"
 
 namespace sand::lua::detail {
@@ -27,11 +28,15 @@ struct SimBox {
   // Scratch kept in the box, not on the C++ stack, while results are pushed (errors.hpp).
   std::vector<dem::ContactInfo> contacts;
   std::vector<std::string> names;
+  std::vector<dem::DepositBin> deposit;  // sim:probe scratch (bind_probes.cpp)
+  dem::StationSample station;
+  dem::SegregationSample segregation;
 };
 
 void register_scene(lua_State* L, int module);     // sand.scene and the scene type
 void register_generate(lua_State* L, int module);  // sand.generate
 void register_sim(lua_State* L, int module);       // the simulation type, read_checkpoint, clock
+void register_probes(lua_State* L);                // scene:station/track/front, sim:probe (after the two above)
 
 SceneBox* push_scene_box(lua_State* L);  // [..., scene] with an empty box
 SimBox* push_sim_box(lua_State* L);      // [..., sim] with an empty box

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/vec2.hpp"
+#include "probe/probe_spec.hpp"
 
 namespace dem {
 
@@ -94,6 +95,7 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<BlockSpec> blocks;  // block id = index
   std::vector<WallSpec> walls;    // wall id = index
+  ProbeSpecs probes;              // measurements (probe/probe_spec.hpp); none: no probe stage
 
   int add_material(Material m);
   int add_block(BlockSpec b);
