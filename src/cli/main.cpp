@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "engine threads (0: OpenMP's default)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet,-q", o.quiet, "no progress bar and no summary");
+  app.add_flag("--plots", o.plots, "also write PNG plots of the scene's probes into the output folder");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "io/probe_csv.hpp"
 #include "io/run_output.hpp"
+#include "plots.hpp"
 #include "progress.hpp"
 #include "script_runner.hpp"
 #include "simulation.hpp"
@@ -82,6 +84,7 @@ class Driver {
   void finish(const dem::Simulation* sim, bool stopped = false) {
     progress_.clear();
     if (sim && out_) out_->write_now(*sim);
+    if (sim) write_probes(*sim);
     if (stopped) {
       if (o_.has_steps)
         std::printf("stopped at the --steps cap (%llu steps)\n",
@@ -126,6 +129,29 @@ class Driver {
     std::fwrite(s.data(), 1, s.size(), stdout);
     std::fputc('\n', stdout);
     std::fflush(stdout);
+  }
+
+  // The probes' CSV files (and with --plots their PNG plots) of the run's last simulation.
+  void write_probes(const dem::Simulation& sim) {
+    try {
+      const std::vector<std::string> csv = dem::io::write_probe_csvs(sim, o_.out);
+      if (!o_.quiet && !csv.empty()) std::printf("probes: %zu CSV files in %s/\n", csv.size(), o_.out.c_str());
+      if (!o_.plots) return;
+      if (!plots_available()) {
+        std::fprintf(stderr, "--plots: this sand-run was built without Qt, so it draws no plots (the CSV files "
+                             "are written)\n");
+        return;
+      }
+      if (!sim.probes()) {
+        std::fprintf(stderr, "--plots: the scene declares no probes (scene:station, scene:track, scene:front, "
+                             "scene:segregation), so there is nothing to plot\n");
+        return;
+      }
+      const std::vector<std::string> png = write_probe_plots(sim, o_.out);
+      if (!o_.quiet) std::printf("plots: %zu PNG files in %s/\n", png.size(), o_.out.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sand-run: probes: %s\n", e.what());
+    }
   }
 
   void clear_progress() { progress_.clear(); }
@@ -201,6 +227,7 @@ int run_script(const CliOptions& o) {
   if (o.has_steps || o.has_time)
     so.steps_left = [&](const dem::Simulation& sim) { return d.steps_left(sim); };
   so.print = [&](const std::string& s) { d.print(s); };
+  so.plot = [](const lua::PlotRequest& r) { draw_plot(r); };
   lua::ScriptResult res;
   try {
     res = lua::run_file(o.scene, so);

@@ -21,6 +21,7 @@ struct CliOptions {
   int every = 100;          // --every: steps between frames
   int threads = 0;          // --threads (0: OpenMP's default)
   bool quiet = false;       // --quiet
+  bool plots = false;       // --plots: PNG plots of the probes into --out
 };
 
 int run(const CliOptions& o);

@@ -9,6 +9,7 @@ add_library(sand_lua STATIC
   bind_generate.cpp
   bind_sim.cpp
   bind_probes.cpp
+  bind_output.cpp
   script_runner.cpp
 )
 target_include_directories(sand_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

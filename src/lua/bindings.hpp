@@ -36,6 +36,7 @@ struct SimBox {
 void register_scene(lua_State* L, int module);     // sand.scene and the scene type
 void register_generate(lua_State* L, int module);  // sand.generate
 void register_sim(lua_State* L, int module);       // the simulation type, read_checkpoint, clock
+void register_output(lua_State* L, int module);    // sand.write_csv, sand.plot
 void register_probes(lua_State* L);                // scene:station/track/front, sim:probe (after the two above)
 
 SceneBox* push_scene_box(lua_State* L);  // [..., scene] with an empty box

@@ -417,6 +417,7 @@ int open_sandbox(lua_State* L) {
   register_generate(L, M);
   register_sim(L, M);
   register_probes(L);
+  register_output(L, M);
   lua_pushliteral(L, "0.1");
   lua_setfield(L, M, "version");
   lua_newtable(L);           // [G, M, proxy]

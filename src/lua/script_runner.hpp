@@ -7,11 +7,26 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "model/scene.hpp"
 #include "simulation.hpp"
 
 namespace sand::lua {
+
+// sand.plot{...}: a chart a script asks for (drawn by whoever runs it: sand-run with Qt).
+struct PlotSeries {
+  std::string name;
+  std::vector<std::pair<double, double>> points;
+  bool markers = false;  // points instead of a line
+};
+struct PlotRequest {
+  std::string path;  // resolved: inside --out (or beside the script)
+  std::string title, x_label, y_label;
+  bool log_x = false, log_y = false;
+  std::vector<PlotSeries> series;
+};
 
 struct ScriptOptions {
   std::string scripts_dir;  // the project's scripts/ folder (for require); "" = none
@@ -29,6 +44,9 @@ struct ScriptOptions {
   // Called when a script builds a simulation (scene:simulate() or sand.read_checkpoint).
   std::function<void(dem::Simulation&)> on_simulation;
   std::function<void(const std::string&)> print;  // Lua print(); default: stdout
+  // sand.plot: draws the request to its path (throws std::runtime_error on failure); unset:
+  // sand.plot is an error that says this program cannot draw plots.
+  std::function<void(const PlotRequest&)> plot;
   const std::atomic<bool>* cancel = nullptr;      // set to stop a running script
 };
 

@@ -4,6 +4,7 @@ add_library(sand_plot STATIC
   energy_history.cpp
   energy_chart.cpp
   chart_export.cpp
+  line_chart.cpp
   svg_device.cpp
 )
 set_target_properties(sand_plot PROPERTIES AUTOMOC ON)
