@@ -52,7 +52,7 @@ std::vector<std::string> write_probe_plots(const dem::Simulation& sim, const std
   if (!P) return out;
   for (const dem::StationProbe& s : P->stations) {
     const QString nm = QString::fromStdString(s.spec.name);
-    const std::string base = dir + "/station-" + s.spec.name;
+    const std::string base = dir + "/station-" + dem::io::probe_file_stem(s.spec.name);
     plot::Curve depth = curve("depth"), passed = curve("area passed");
     for (const dem::StationSample& x : s.samples) depth.points.append({x.time, x.depth}), passed.points.append({x.time, x.passed_area});
     out.push_back(save({"Station " + nm + ": flow depth", "time (s)", "depth along the bed normal (m)", {depth}}, base + "-depth.png"));

@@ -21,13 +21,17 @@ struct File {
   File& operator=(const File&) = delete;
 };
 
-std::string safe(const std::string& name) {  // a station name as a file name
+}  // namespace
+
+std::string probe_file_stem(const std::string& name) {
   std::string s = name;
   for (char& c : s)
-    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_')) c = '_';
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+          c == '.'))
+      c = '_';
+  if (s.empty() || s[0] == '.') s.insert(s.begin(), '_');
   return s;
 }
-}  // namespace
 
 std::vector<double> front_speed(const std::vector<FrontSample>& f, bool main) {
   std::vector<double> v(f.size(), 0.0);
@@ -45,7 +49,7 @@ std::vector<std::string> write_probe_csvs(const Simulation& sim, const std::stri
   if (!P) return out;
   std::filesystem::create_directories(dir);
   for (const StationProbe& s : P->stations) {
-    const std::string base = dir + "/station-" + safe(s.spec.name);
+    const std::string base = dir + "/station-" + probe_file_stem(s.spec.name);
     {
       File f(base + ".csv");
       std::fprintf(f.f, "time,depth,count,u,passed_count,passed_area,passed_mass\n");

@@ -23,6 +23,9 @@ namespace io {
 // the scene declares no probes). Throws std::runtime_error when a file cannot be written.
 std::vector<std::string> write_probe_csvs(const Simulation& sim, const std::string& dir);
 
+// A station's name as used in its file names (letters, digits, '-', '_', '.'; others become '_').
+std::string probe_file_stem(const std::string& name);
+
 // Front speed by finite differences of consecutive samples (m/s; the first is 0).
 std::vector<double> front_speed(const std::vector<FrontSample>& f, bool main);
 
