@@ -11,7 +11,7 @@
 -- Each column holds about `discs` discs (its width L follows from the aspect ratio), so every
 -- run costs about the same; raise `discs` and `seeds` for a real study.
 
-local discs = 300
+local discs = 200
 local seeds = 5
 local aspects = {0.5, 1, 2, 4}
 local r_mean = 0.0025          -- m (radii 2 - 3 mm)
@@ -37,12 +37,12 @@ local function run(aspect, seed)
   for _, b in ipairs(sim:blocks()) do top = math.max(top, b.y + b.radius) end
   sim:remove_wall(gate)        -- release
   local t, e0 = 0, nil
-  repeat                       -- until the mass has stopped (kinetic energy 1e-4 of its peak)
+  repeat                       -- until it stops (kinetic energy 1e-4 of its peak), at most 1.2 s
     sim:run { time = 0.05 }
     t = t + 0.05
     local k = sim:energy().kinetic
     e0 = math.max(e0 or 0, k)
-  until (t > 0.3 and k < 1e-4 * e0) or t >= 3.0
+  until (t > 0.3 and k < 1e-4 * e0) or t >= 1.2
   local f = sim:probe("front")
   return { a = top / L, L = L, n = n, main = (f.main_front - L) / L, p95 = (f.percentile_front - L) / L,
            t = t, lone = f.blocks - f.main_count }
