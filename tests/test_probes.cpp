@@ -170,7 +170,8 @@ TEST_CASE("the mass passing a station down a chute equals the mass upstream of i
   CHECK(s.passed_mass == Approx(up0).epsilon(1e-12));
   // The depth seen while the flow passed: positive and below the initial 8 rows' thickness.
   double deepest = 0;
-  for (const StationSample& x : sim.probes()->stations[0].samples) deepest = std::max(deepest, x.depth);
+  for (const StationSample& x : sim.probes()->stations[0].samples)
+    deepest = std::max(deepest, x.depth);
   CHECK(deepest > 0.02);
   CHECK(deepest < 0.3);
 }
@@ -183,7 +184,8 @@ TEST_CASE("front, deposit and segregation of hand-placed discs", "[probes]") {
   // The main mass: a row of 6 touching discs (overlap 0.1 r) from x = 0 to 5 * 1.9 r, a small
   // disc on top of each; a pair 0.5 m ahead (touching); a lone disc 1 m ahead.
   for (int j = 0; j < 6; ++j) test::disc(sc, j * 1.9 * r, r, r);
-  for (int j = 0; j < 6; ++j) test::disc(sc, j * 1.9 * r, r + 0.95 * 1.5 * r, 0.5 * r);  // overlap 0.075 r
+  for (int j = 0; j < 6; ++j)
+    test::disc(sc, j * 1.9 * r, r + 0.95 * 1.5 * r, 0.5 * r);  // overlap 0.075 r
   test::disc(sc, 0.5, r, r);
   test::disc(sc, 0.5 + 1.9 * r, r, r);
   test::disc(sc, 1.0, r, r);

@@ -1,5 +1,5 @@
 // sand-run: runs a SAND scene script headless (SCENE-API.md "Running").
-//   sand-run SCENE.lua [--time T | --steps N] [--out DIR] [--every K] [--threads N] [--quiet]
+//   sand-run SCENE.lua [--time T | --steps N] [--out DIR] [--every K] [--threads N] [--quiet] [--plots]
 // Rationale: the command line only; what happens then is in runner.cpp. Every command-line
 // mistake exits with status 2 (CLI11's own codes are not part of the contract).
 #include <CLI/CLI.hpp>

@@ -32,7 +32,8 @@ void ensure_app() {
 std::string save(const plot::ChartSpec& spec, const std::string& path) {
   ensure_app();
   auto chart = plot::make_line_chart(spec);
-  if (!plot::save_chart(*chart, QString::fromStdString(path), kSize)) throw std::runtime_error("cannot write " + path);
+  if (!plot::save_chart(*chart, QString::fromStdString(path), kSize))
+    throw std::runtime_error("cannot write " + path);
   return path;
 }
 
@@ -44,7 +45,9 @@ plot::Curve curve(const QString& name) {
 
 }  // namespace
 
-bool plots_available() { return true; }
+bool plots_available() {
+  return true;
+}
 
 std::vector<std::string> write_probe_plots(const dem::Simulation& sim, const std::string& dir) {
   std::vector<std::string> out;
@@ -54,16 +57,24 @@ std::vector<std::string> write_probe_plots(const dem::Simulation& sim, const std
     const QString nm = QString::fromStdString(s.spec.name);
     const std::string base = dir + "/station-" + dem::io::probe_file_stem(s.spec.name);
     plot::Curve depth = curve("depth"), passed = curve("area passed");
-    for (const dem::StationSample& x : s.samples) depth.points.append({x.time, x.depth}), passed.points.append({x.time, x.passed_area});
-    out.push_back(save({"Station " + nm + ": flow depth", "time (s)", "depth along the bed normal (m)", {depth}}, base + "-depth.png"));
-    out.push_back(save({"Station " + nm + ": area (2D volume) passed", "time (s)", "net area passed (m^2)", {passed}},
+    for (const dem::StationSample& x : s.samples)
+      depth.points.append({x.time, x.depth}), passed.points.append({x.time, x.passed_area});
+    out.push_back(save(
+        {"Station " + nm + ": flow depth", "time (s)", "depth along the bed normal (m)", {depth}},
+        base + "-depth.png"));
+    out.push_back(save({"Station " + nm + ": area (2D volume) passed",
+                        "time (s)",
+                        "net area passed (m^2)",
+                        {passed}},
                        base + "-passed.png"));
     // Velocity profiles: up to six samples evenly spread over those with blocks in the window.
     std::vector<std::size_t> busy;
     for (std::size_t k = 0; k < s.samples.size(); ++k)
       if (s.samples[k].count > 0) busy.push_back(k);
-    plot::ChartSpec prof{"Station " + nm + ": velocity profiles", "mean velocity along the flow (m/s)",
-                         "height above the bed (m)", {}};
+    plot::ChartSpec prof{"Station " + nm + ": velocity profiles",
+                         "mean velocity along the flow (m/s)",
+                         "height above the bed (m)",
+                         {}};
     const std::size_t n = std::min<std::size_t>(6, busy.size());
     for (std::size_t q = 0; q < n; ++q) {
       const dem::StationSample& x = s.samples[busy[n > 1 ? q * (busy.size() - 1) / (n - 1) : 0]];
@@ -87,30 +98,38 @@ std::vector<std::string> write_probe_plots(const dem::Simulation& sim, const std
     out.push_back(save(speed, dir + "/tracks-speed.png"));
   }
   if (P->has_front) {
-    plot::Curve m = curve("main mass"), p = curve(QString("percentile %1").arg(P->front_spec.percentile));
+    plot::Curve m = curve("main mass"),
+                p = curve(QString("percentile %1").arg(P->front_spec.percentile));
     plot::Curve vm = curve("main mass"), vp = p;
-    const std::vector<double> sm = dem::io::front_speed(P->fronts, true), sp = dem::io::front_speed(P->fronts, false);
+    const std::vector<double> sm = dem::io::front_speed(P->fronts, true),
+                              sp = dem::io::front_speed(P->fronts, false);
     for (std::size_t k = 0; k < P->fronts.size(); ++k) {
       const dem::FrontSample& f = P->fronts[k];
       m.points.append({f.time, f.main_front}), p.points.append({f.time, f.percentile_front});
       if (k > 0) vm.points.append({f.time, sm[k]}), vp.points.append({f.time, sp[k]});
     }
-    out.push_back(save({"Front position", "time (s)", "front along the flow direction (m)", {m, p}}, dir + "/front.png"));
-    out.push_back(save({"Front speed", "time (s)", "front speed (m/s)", {vm, vp}}, dir + "/front-speed.png"));
+    out.push_back(save({"Front position", "time (s)", "front along the flow direction (m)", {m, p}},
+                       dir + "/front.png"));
+    out.push_back(
+        save({"Front speed", "time (s)", "front speed (m/s)", {vm, vp}}, dir + "/front-speed.png"));
     plot::Curve top = curve("top"), bottom = curve("bottom"), thick = curve("thickness");
     for (const dem::DepositBin& b : dem::measure_deposit(sim.world(), P->front_spec)) {
       if (b.count == 0) continue;
       const double s = 0.5 * (b.s_lo + b.s_hi);
-      top.points.append({s, b.top}), bottom.points.append({s, b.bottom}), thick.points.append({s, b.thickness});
+      top.points.append({s, b.top}), bottom.points.append({s, b.bottom}),
+          thick.points.append({s, b.thickness});
     }
-    out.push_back(save({"Deposit profile", "distance along the flow direction (m)", "across the flow (m)",
+    out.push_back(save({"Deposit profile",
+                        "distance along the flow direction (m)",
+                        "across the flow (m)",
                         {top, bottom, thick}},
                        dir + "/deposit.png"));
   }
   if (P->has_segregation) {
     plot::Curve d = curve("mean y (large) - mean y (small)");
     for (const dem::SegregationSample& g : P->segregations) d.points.append({g.time, g.difference});
-    out.push_back(save({"Segregation", "time (s)", "elevation difference (m)", {d}}, dir + "/segregation.png"));
+    out.push_back(save({"Segregation", "time (s)", "elevation difference (m)", {d}},
+                       dir + "/segregation.png"));
   }
   return out;
 }

@@ -56,7 +56,8 @@ int write_csv(lua_State* L) {
   const std::string path = output_path(L, a, "file");
   const int ci = a.index("columns"), ri = a.index("rows");
   if (lua_type(L, ci) != LUA_TTABLE) a.wrong("columns", "a list of column names");
-  if (lua_type(L, ri) != LUA_TTABLE) a.wrong("rows", "a list of rows (each a list of numbers or strings)");
+  if (lua_type(L, ri) != LUA_TTABLE)
+    a.wrong("rows", "a list of rows (each a list of numbers or strings)");
   const lua_Unsigned nc = lua_rawlen(L, ci), nr = lua_rawlen(L, ri);
   if (nc == 0) a.bad("columns", "is empty");
   std::string text, c;
@@ -64,7 +65,8 @@ int write_csv(lua_State* L) {
     lua_rawgeti(L, ci, static_cast<lua_Integer>(k));
     const bool ok = lua_type(L, -1) == LUA_TSTRING && cell(L, -1, c);
     lua_pop(L, 1);
-    if (!ok) a.bad("columns", "entry " + std::to_string(k) + " must be a name (a string without commas)");
+    if (!ok)
+      a.bad("columns", "entry " + std::to_string(k) + " must be a name (a string without commas)");
     text += (k > 1 ? "," : "") + c;
   }
   text += '\n';
@@ -74,7 +76,8 @@ int write_csv(lua_State* L) {
     const lua_Unsigned n = table ? lua_rawlen(L, -1) : 0;
     if (!table || n != nc) {
       lua_pop(L, 1);
-      a.bad("rows", "row " + std::to_string(r) + " must be a list of " + std::to_string(nc) + " values");
+      a.bad("rows",
+            "row " + std::to_string(r) + " must be a list of " + std::to_string(nc) + " values");
     }
     for (lua_Unsigned k = 1; k <= nc; ++k) {
       lua_rawgeti(L, -1, static_cast<lua_Integer>(k));
@@ -82,7 +85,8 @@ int write_csv(lua_State* L) {
       lua_pop(L, 1);
       if (!ok) {
         lua_pop(L, 1);
-        a.bad("rows", "row " + std::to_string(r) + ", column " + std::to_string(k) + " must be a number or a plain string");
+        a.bad("rows", "row " + std::to_string(r) + ", column " + std::to_string(k) +
+                          " must be a number or a plain string");
       }
       text += (k > 1 ? "," : "") + c;
     }
@@ -97,11 +101,13 @@ int write_csv(lua_State* L) {
 }
 
 int plot(lua_State* L) {
-  const TableArgs a(L, 1, "sand.plot", {"file", "title", "x_label", "y_label", "log_x", "log_y", "series"});
+  const TableArgs a(L, 1, "sand.plot",
+                    {"file", "title", "x_label", "y_label", "log_x", "log_y", "series"});
   const Context& ctx = context(L);
   if (!ctx.opt.plot)
-    throw LuaError("sand.plot: this program draws no plots (sand-run built with Qt does; write the numbers "
-                   "with sand.write_csv instead)");
+    throw LuaError(
+        "sand.plot: this program draws no plots (sand-run built with Qt does; write the numbers "
+        "with sand.write_csv instead)");
   PlotRequest req;
   req.path = output_path(L, a, "file");
   req.title = a.string("title", "");
@@ -110,7 +116,8 @@ int plot(lua_State* L) {
   req.log_x = a.boolean("log_x", false);
   req.log_y = a.boolean("log_y", false);
   const int si = a.index("series");
-  if (lua_type(L, si) != LUA_TTABLE) a.wrong("series", "a list of {name = ..., points = {{x, y}, ...}}");
+  if (lua_type(L, si) != LUA_TTABLE)
+    a.wrong("series", "a list of {name = ..., points = {{x, y}, ...}}");
   const lua_Unsigned ns = lua_rawlen(L, si);
   for (lua_Unsigned k = 1; k <= ns; ++k) {
     lua_rawgeti(L, si, static_cast<lua_Integer>(k));  // [.., s]

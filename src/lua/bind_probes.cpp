@@ -40,11 +40,13 @@ int scene_station(lua_State* L) {
   if (s.name.empty()) a.bad("name", "must not be empty");
   for (const dem::StationSpec& o : sb.scene->probes.stations)
     if (o.name == s.name) a.bad("name", "a station named '" + s.name + "' exists already");
-  if (s.name == "front" || s.name == "deposit" || s.name == "segregation" || s.name.rfind("track", 0) == 0)
+  if (s.name == "front" || s.name == "deposit" || s.name == "segregation" ||
+      s.name.rfind("track", 0) == 0)
     a.bad("name", "'" + s.name + "' is the name of another probe");
   s.from = a.vec2("from");
   s.to = a.vec2("to");
-  if (!(dem::norm(s.to - s.from) > 0.0)) a.bad("to", "must differ from 'from' (the station is a line)");
+  if (!(dem::norm(s.to - s.from) > 0.0))
+    a.bad("to", "must differ from 'from' (the station is a line)");
   s.width = positive(a, "width");
   s.layer = positive(a, "layer");
   s.source_line = where(L).line;
@@ -61,7 +63,8 @@ int scene_track(lua_State* L) {
   const int i = a.index("id");
   auto check = [&](long long id) {
     if (id < 0 || id >= n)
-      a.bad("id", "no block with id " + std::to_string(id) + " (the scene has " + std::to_string(n) + " blocks)");
+      a.bad("id", "no block with id " + std::to_string(id) + " (the scene has " +
+                      std::to_string(n) + " blocks)");
     ids.push_back(static_cast<int>(id));
   };
   long long one = 0;
@@ -89,7 +92,8 @@ int scene_track(lua_State* L) {
 
 int scene_front(lua_State* L) {
   SceneBox& sb = check_scene(L, 1, "scene:front");
-  const TableArgs a(L, 2, "scene:front", {"origin", "direction", "percentile", "bin", "gap", "every"}, true);
+  const TableArgs a(L, 2, "scene:front",
+                    {"origin", "direction", "percentile", "bin", "gap", "every"}, true);
   dem::FrontSpec f;
   f.origin = a.vec2("origin", f.origin);
   f.direction = a.vec2("direction", f.direction);
@@ -131,7 +135,8 @@ void field(lua_State* L, const char* k, int v) {
 void push_station(lua_State* L, const std::string& name, const dem::StationSample& s) {
   lua_createtable(L, 0, 10);
   lua_pushstring(L, name.c_str()), lua_setfield(L, -2, "name");
-  field(L, "time", s.time), field(L, "depth", s.depth), field(L, "count", s.count), field(L, "u", s.u);
+  field(L, "time", s.time), field(L, "depth", s.depth), field(L, "count", s.count),
+      field(L, "u", s.u);
   field(L, "passed_count", s.passed_count), field(L, "passed_area", s.passed_area);
   field(L, "passed_mass", s.passed_mass);
   lua_createtable(L, static_cast<int>(s.layers.size()), 0);
@@ -146,7 +151,8 @@ void push_station(lua_State* L, const std::string& name, const dem::StationSampl
 }
 
 int track_id(const std::string& name) {  // "track-12" / "track:12" -> 12, else -1
-  if (name.rfind("track", 0) != 0 || name.size() < 7 || (name[5] != '-' && name[5] != ':')) return -1;
+  if (name.rfind("track", 0) != 0 || name.size() < 7 || (name[5] != '-' && name[5] != ':'))
+    return -1;
   char* end = nullptr;
   const long v = std::strtol(name.c_str() + 6, &end, 10);
   return end && *end == '\0' && v >= 0 && v < 0x7fffffff ? static_cast<int>(v) : -1;
@@ -165,48 +171,59 @@ int sim_probe(lua_State* L) {
     name = lua_tostring(L, 2);
     id = track_id(name);
   } else {
-    throw LuaError("sim:probe expects a probe name (a station's name, \"front\", \"deposit\", "
-                   "\"segregation\", \"track-ID\") or a block id");
+    throw LuaError(
+        "sim:probe expects a probe name (a station's name, \"front\", \"deposit\", "
+        "\"segregation\", \"track-ID\") or a block id");
   }
   const double rm = dem::mean_radius(w);
   if (name == "front") {
-    const dem::FrontSpec f = P && P->has_front ? P->front_spec : dem::resolve_front(dem::FrontSpec{}, rm);
+    const dem::FrontSpec f =
+        P && P->has_front ? P->front_spec : dem::resolve_front(dem::FrontSpec{}, rm);
     const dem::FrontSample s = dem::measure_front(w, f);
     lua_createtable(L, 0, 12);
-    field(L, "time", s.time), field(L, "main_front", s.main_front), field(L, "main_rear", s.main_rear);
+    field(L, "time", s.time), field(L, "main_front", s.main_front),
+        field(L, "main_rear", s.main_rear);
     field(L, "main_count", s.main_count), field(L, "percentile_front", s.percentile_front);
-    field(L, "max_front", s.max_front), field(L, "blocks", s.blocks), field(L, "percentile", f.percentile);
-    if (P && P->has_front && !P->fronts.empty()) {  // run-out since the first sample, speed from the last two
+    field(L, "max_front", s.max_front), field(L, "blocks", s.blocks),
+        field(L, "percentile", f.percentile);
+    if (P && P->has_front &&
+        !P->fronts.empty()) {  // run-out since the first sample, speed from the last two
       const auto& h = P->fronts;
       field(L, "runout_main", s.main_front - h.front().main_front);
       field(L, "runout_percentile", s.percentile_front - h.front().percentile_front);
       const std::size_t n = h.size();
       const double dt = n > 1 ? h[n - 1].time - h[n - 2].time : 0.0;
       field(L, "speed_main", dt > 0.0 ? (h[n - 1].main_front - h[n - 2].main_front) / dt : 0.0);
-      field(L, "speed_percentile", dt > 0.0 ? (h[n - 1].percentile_front - h[n - 2].percentile_front) / dt : 0.0);
+      field(L, "speed_percentile",
+            dt > 0.0 ? (h[n - 1].percentile_front - h[n - 2].percentile_front) / dt : 0.0);
     }
     return 1;
   }
   if (name == "deposit") {
-    const dem::FrontSpec f = P && P->has_front ? P->front_spec : dem::resolve_front(dem::FrontSpec{}, rm);
+    const dem::FrontSpec f =
+        P && P->has_front ? P->front_spec : dem::resolve_front(dem::FrontSpec{}, rm);
     box.deposit = dem::measure_deposit(w, f);
     lua_createtable(L, static_cast<int>(box.deposit.size()), 0);
     for (std::size_t k = 0; k < box.deposit.size(); ++k) {
       const dem::DepositBin& b = box.deposit[k];
       lua_createtable(L, 0, 7);
-      field(L, "s_lo", b.s_lo), field(L, "s_hi", b.s_hi), field(L, "count", b.count), field(L, "area", b.area);
+      field(L, "s_lo", b.s_lo), field(L, "s_hi", b.s_hi), field(L, "count", b.count),
+          field(L, "area", b.area);
       field(L, "bottom", b.bottom), field(L, "top", b.top), field(L, "thickness", b.thickness);
       lua_rawseti(L, -2, static_cast<lua_Integer>(k + 1));
     }
     return 1;
   }
   if (name == "segregation") {
-    const dem::SegregationSpec s = P && P->has_segregation ? P->segregation_spec : dem::SegregationSpec{};
+    const dem::SegregationSpec s =
+        P && P->has_segregation ? P->segregation_spec : dem::SegregationSpec{};
     box.segregation = dem::measure_segregation(w, s);
     const dem::SegregationSample& g = box.segregation;
     lua_createtable(L, 0, 10);
-    field(L, "time", g.time), field(L, "split", g.split), field(L, "large", g.large), field(L, "small", g.small);
-    field(L, "large_y", g.large_y), field(L, "small_y", g.small_y), field(L, "difference", g.difference);
+    field(L, "time", g.time), field(L, "split", g.split), field(L, "large", g.large),
+        field(L, "small", g.small);
+    field(L, "large_y", g.large_y), field(L, "small_y", g.small_y),
+        field(L, "difference", g.difference);
     field(L, "index", g.index);
     lua_createtable(L, static_cast<int>(g.bands.size()), 0);
     for (std::size_t k = 0; k < g.bands.size(); ++k) {
@@ -226,14 +243,18 @@ int sim_probe(lua_State* L) {
       return 1;
     }
     lua_createtable(L, 0, 9);
-    field(L, "id", static_cast<int>(id)), field(L, "time", s.time), field(L, "x", s.x), field(L, "y", s.y);
-    field(L, "vx", s.vx), field(L, "vy", s.vy), field(L, "angle", s.angle), field(L, "spin", s.spin);
+    field(L, "id", static_cast<int>(id)), field(L, "time", s.time), field(L, "x", s.x),
+        field(L, "y", s.y);
+    field(L, "vx", s.vx), field(L, "vy", s.vy), field(L, "angle", s.angle),
+        field(L, "spin", s.spin);
     const dem::TrackProbe* t = P ? P->track(static_cast<int>(id)) : nullptr;
     field(L, "samples", t ? static_cast<int>(t->samples.size()) : 0);
     return 1;
   }
   const dem::StationProbe* st = P ? P->station(name) : nullptr;
-  if (!st) throw LuaError("sim:probe: no probe named '" + name + "' (declare stations with scene:station)");
+  if (!st)
+    throw LuaError("sim:probe: no probe named '" + name +
+                   "' (declare stations with scene:station)");
   box.station = dem::measure_station(w, st->frame);
   if (!st->samples.empty()) {  // what has crossed, as of the last sample
     box.station.passed_count = st->samples.back().passed_count;
@@ -263,9 +284,9 @@ int sim_probes(lua_State* L) {
 
 // Adds `methods` to the method table of the type `meta` (the upvalue of its __index).
 void add_methods(lua_State* L, const char* meta, const luaL_Reg* methods) {
-  luaL_getmetatable(L, meta);       // [mt]
-  lua_getfield(L, -1, "__index");   // [mt, index]
-  lua_getupvalue(L, -1, 1);         // [mt, index, methods]
+  luaL_getmetatable(L, meta);      // [mt]
+  lua_getfield(L, -1, "__index");  // [mt, index]
+  lua_getupvalue(L, -1, 1);        // [mt, index, methods]
   luaL_setfuncs(L, methods, 0);
   lua_pop(L, 3);
 }

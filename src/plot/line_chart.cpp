@@ -12,8 +12,9 @@
 namespace sand::plot {
 
 namespace {
-const QColor kColours[] = {QColor(0x1f, 0x77, 0xb4), QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
-                           QColor(0xff, 0x7f, 0x0e), QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b),
+const QColor kColours[] = {QColor(0x1f, 0x77, 0xb4), QColor(0xd6, 0x27, 0x28),
+                           QColor(0x2c, 0xa0, 0x2c), QColor(0xff, 0x7f, 0x0e),
+                           QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b),
                            QColor(0xe3, 0x77, 0xc2), QColor(0x7f, 0x7f, 0x7f)};
 
 QList<QPointF> usable(const Curve& c, const ChartSpec& s) {
@@ -31,7 +32,8 @@ void fit_axes(QChart& chart, const ChartSpec& s) {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const Curve& c : s.curves)
     for (const QPointF& p : usable(c, s))
-      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()),
+      y1 = std::max(y1, p.y());
   if (!(x1 >= x0)) x0 = s.log_x ? 1 : 0, x1 = s.log_x ? 10 : 1;
   if (!(y1 >= y0)) y0 = s.log_y ? 1 : 0, y1 = s.log_y ? 10 : 1;
   auto pad = [](double& lo, double& hi, bool log) {

@@ -116,7 +116,8 @@ std::vector<DepositBin> measure_deposit(const World& w, const FrontSpec& f) {
     bins[b].top = -std::numeric_limits<double>::infinity(), bins[b].bottom = -bins[b].top;
   }
   for (std::size_t k = 0; k < B.size(); ++k) {
-    const std::size_t b = std::min(nb - 1, static_cast<std::size_t>(std::floor((s[k] - first) / f.bin)));
+    const std::size_t b =
+        std::min(nb - 1, static_cast<std::size_t>(std::floor((s[k] - first) / f.bin)));
     DepositBin& D = bins[b];
     ++D.count, D.area += block_area(w, k);
     D.top = std::max(D.top, h[k] + B.radius[k]), D.bottom = std::min(D.bottom, h[k] - B.radius[k]);
@@ -141,14 +142,17 @@ SegregationSample measure_segregation(const World& w, const SegregationSpec& spe
   const double lo = *y0min, hi = *y0max;
   for (int b = 0; b < nb; ++b) {
     out.bands[b].band = b;
-    out.bands[b].y0_lo = lo + (hi - lo) * b / nb, out.bands[b].y0_hi = lo + (hi - lo) * (b + 1) / nb;
+    out.bands[b].y0_lo = lo + (hi - lo) * b / nb,
+    out.bands[b].y0_hi = lo + (hi - lo) * (b + 1) / nb;
   }
   double sy = 0.0, syy = 0.0, sl = 0.0, ss = 0.0;
   for (std::size_t k = 0; k < B.size(); ++k) {
     const double y = B.y[k];
     sy += y, syy += y * y;
-    if (B.radius[k] > out.split) ++out.large, sl += y;
-    else ++out.small, ss += y;
+    if (B.radius[k] > out.split)
+      ++out.large, sl += y;
+    else
+      ++out.small, ss += y;
     int b = hi > lo ? static_cast<int>(std::floor((B.y0[k] - lo) / (hi - lo) * nb)) : 0;
     b = std::clamp(b, 0, nb - 1);
     BandStat& S = out.bands[b];

@@ -22,21 +22,22 @@ struct Groups {
 Groups contact_groups(const World& w, double gap);
 
 struct FrontSample {
-  double time = 0.0;           // s
-  double main_front = 0.0;     // m, leading edge (centre + radius) of the main mass along the direction
-  double main_rear = 0.0;      // m, trailing edge of the main mass
-  int main_count = 0;          // blocks in the main mass
+  double time = 0.0;  // s
+  double main_front =
+      0.0;                 // m, leading edge (centre + radius) of the main mass along the direction
+  double main_rear = 0.0;  // m, trailing edge of the main mass
+  int main_count = 0;      // blocks in the main mass
   double percentile_front = 0.0;  // m, FrontSpec::percentile of the block centres are behind it
-  double max_front = 0.0;      // m, leading edge of the farthest block
+  double max_front = 0.0;         // m, leading edge of the farthest block
   int blocks = 0;
 };
 
 struct DepositBin {
   double s_lo = 0.0, s_hi = 0.0;  // m, along the direction
   int count = 0;
-  double area = 0.0;              // m^2 of block cross-section
-  double thickness = 0.0;         // m, top minus bottom of the blocks in the bin, across the direction
-  double top = 0.0, bottom = 0.0; // m, across the direction (direction turned +90 degrees)
+  double area = 0.0;       // m^2 of block cross-section
+  double thickness = 0.0;  // m, top minus bottom of the blocks in the bin, across the direction
+  double top = 0.0, bottom = 0.0;  // m, across the direction (direction turned +90 degrees)
 };
 
 // The frame of a front spec: unit direction, with a bin width resolved from the mean radius.
@@ -51,11 +52,11 @@ struct BandStat {
 };
 struct SegregationSample {
   double time = 0.0;
-  double split = 0.0;                 // m, radius above which a block is large
-  int large = 0, small = 0;           // counts
-  double large_y = 0.0, small_y = 0.0;// m, mean elevation (y) of each
-  double difference = 0.0;            // m, large_y - small_y
-  double index = 0.0;                 // difference / standard deviation of all elevations
+  double split = 0.0;                   // m, radius above which a block is large
+  int large = 0, small = 0;             // counts
+  double large_y = 0.0, small_y = 0.0;  // m, mean elevation (y) of each
+  double difference = 0.0;              // m, large_y - small_y
+  double index = 0.0;                   // difference / standard deviation of all elevations
   std::vector<BandStat> bands;
 };
 double mean_radius(const World& w);

@@ -21,7 +21,8 @@ ProbeSet::ProbeSet(const ProbeSpecs& specs, const World& w) {
     stations.push_back(std::move(p));
   }
   for (int id : specs.tracked) {
-    if (std::any_of(tracks.begin(), tracks.end(), [id](const TrackProbe& t) { return t.id == id; })) continue;
+    if (std::any_of(tracks.begin(), tracks.end(), [id](const TrackProbe& t) { return t.id == id; }))
+      continue;
     TrackProbe t;
     t.id = id;
     tracks.push_back(std::move(t));
@@ -30,8 +31,10 @@ ProbeSet::ProbeSet(const ProbeSpecs& specs, const World& w) {
   front_spec = resolve_front(specs.front_spec, rm);
   has_segregation = specs.segregation;
   segregation_spec = specs.segregation_spec;
-  if (specs.every > 0) every_ = specs.every;
-  else every_ = std::max(1, static_cast<int>(std::lround(kDefaultPeriod / std::max(w.dt, 1e-300))));
+  if (specs.every > 0)
+    every_ = specs.every;
+  else
+    every_ = std::max(1, static_cast<int>(std::lround(kDefaultPeriod / std::max(w.dt, 1e-300))));
 }
 
 void validate_probes(const Scene& sc) {
@@ -50,7 +53,8 @@ void validate_probes(const Scene& sc) {
       throw SceneError("track: no block with id " + std::to_string(id) + " (the scene has " +
                            std::to_string(sc.blocks.size()) + ")",
                        "id");
-  if (P.front && !(norm(P.front_spec.direction) > 0.0)) throw SceneError("front: the direction is zero", "direction");
+  if (P.front && !(norm(P.front_spec.direction) > 0.0))
+    throw SceneError("front: the direction is zero", "direction");
   if (P.front && !(P.front_spec.percentile >= 0.0 && P.front_spec.percentile <= 1.0))
     throw SceneError("front: the percentile must be in [0, 1]", "percentile");
 }
@@ -73,14 +77,17 @@ void ProbeSet::sample(const World& w) {
   for (StationProbe& p : stations) {
     StationSample s = measure_station(w, p.frame);
     p.crossings.update(w, p.frame);
-    s.passed_count = p.crossings.count, s.passed_area = p.crossings.area, s.passed_mass = p.crossings.mass;
+    s.passed_count = p.crossings.count, s.passed_area = p.crossings.area,
+    s.passed_mass = p.crossings.mass;
     p.samples.push_back(std::move(s));
   }
   for (TrackProbe& t : tracks) {
     if (!t.present) continue;
     TrackSample s;
-    if (track_now(w, t.id, s)) t.samples.push_back(s);
-    else t.present = false;
+    if (track_now(w, t.id, s))
+      t.samples.push_back(s);
+    else
+      t.present = false;
   }
   if (has_front) fronts.push_back(measure_front(w, front_spec));
   if (has_segregation) segregations.push_back(measure_segregation(w, segregation_spec));

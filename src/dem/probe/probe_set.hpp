@@ -17,9 +17,9 @@
 namespace dem {
 
 struct TrackSample {
-  double time = 0.0;                       // s
+  double time = 0.0;                            // s
   double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0;  // m, m/s
-  double angle = 0.0, spin = 0.0;          // rad, rad/s
+  double angle = 0.0, spin = 0.0;               // rad, rad/s
 };
 
 struct StationProbe {

@@ -25,11 +25,11 @@ struct StationSpec {
 
 // Front, run-out and deposit along a straight direction.
 struct FrontSpec {
-  Vec2 origin;                // m, positions are measured from here along `direction`
+  Vec2 origin;               // m, positions are measured from here along `direction`
   Vec2 direction{1.0, 0.0};  // the flow direction (normalised when the simulation is built)
-  double percentile = 0.95;   // the percentile front: this fraction of the blocks is behind it
-  double bin = 0.0;           // m, deposit bins along the direction; <= 0: 4 mean radii
-  double gap = 0.1;           // joined: touching, or a gap below gap * the smaller radius
+  double percentile = 0.95;  // the percentile front: this fraction of the blocks is behind it
+  double bin = 0.0;          // m, deposit bins along the direction; <= 0: 4 mean radii
+  double gap = 0.1;          // joined: touching, or a gap below gap * the smaller radius
 };
 
 // Large versus small blocks and stratigraphy bands (by initial height).

@@ -64,7 +64,8 @@ StationSample measure_station(const World& w, const StationFrame& f) {
   }
   out.u = m_all > 0.0 ? p_all / m_all : 0.0;
   for (std::size_t l = 0; l < out.layers.size(); ++l)
-    if (out.layers[l].mass > 0.0) out.layers[l].u = pu[l] / out.layers[l].mass, out.layers[l].v = pv[l] / out.layers[l].mass;
+    if (out.layers[l].mass > 0.0)
+      out.layers[l].u = pu[l] / out.layers[l].mass, out.layers[l].v = pv[l] / out.layers[l].mass;
   return out;
 }
 

@@ -23,22 +23,22 @@ struct StationLayer {
 };
 
 struct StationSample {
-  double time = 0.0;                // s
-  double depth = 0.0;               // m, top of the material above the bed, along the normal
-  int count = 0;                    // blocks in the window
-  double u = 0.0;                   // m/s, mass-weighted mean velocity along the flow
-  double passed_count = 0.0;        // net signed crossings since the start
-  double passed_area = 0.0;         // m^2
-  double passed_mass = 0.0;         // kg
-  std::vector<StationLayer> layers; // velocity profile, from the bed up
+  double time = 0.0;                 // s
+  double depth = 0.0;                // m, top of the material above the bed, along the normal
+  int count = 0;                     // blocks in the window
+  double u = 0.0;                    // m/s, mass-weighted mean velocity along the flow
+  double passed_count = 0.0;         // net signed crossings since the start
+  double passed_area = 0.0;          // m^2
+  double passed_mass = 0.0;          // kg
+  std::vector<StationLayer> layers;  // velocity profile, from the bed up
 };
 
 // The station's frame, resolved against the scene (defaults from the mean radius).
 struct StationFrame {
-  Vec2 a, n, t;          // bed point, unit bed normal, unit flow direction
-  double length = 0.0;   // m, |to - from|
-  double width = 0.0;    // m
-  double layer = 0.0;    // m
+  Vec2 a, n, t;         // bed point, unit bed normal, unit flow direction
+  double length = 0.0;  // m, |to - from|
+  double width = 0.0;   // m
+  double layer = 0.0;   // m
 };
 
 StationFrame station_frame(const StationSpec& s, double mean_radius);
@@ -54,8 +54,8 @@ class StationCrossings {
   double count = 0.0, area = 0.0, mass = 0.0;
 
  private:
-  std::vector<double> d_, s_;          // by block id: distance along t and along n last time
-  std::vector<std::uint8_t> seen_;     // by block id: recorded at the last update
+  std::vector<double> d_, s_;       // by block id: distance along t and along n last time
+  std::vector<std::uint8_t> seen_;  // by block id: recorded at the last update
 };
 
 }  // namespace dem
