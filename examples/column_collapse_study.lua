@@ -26,7 +26,7 @@ local function run(aspect, seed)
                                  friction = 0.5, restitution = 0.5, rolling = rolling }
   scene:polyline { points = {{0, H * 1.5}, {0, 0}, {L * (2 + 8 * aspect), 0}}, material = glass }
   local gate = scene:segment { from = {L + 0.0005, 0}, to = {L + 0.0005, H * 1.5}, material = glass }
-  local n = sand.generate { scene = scene, region = {0.0005, 0.0005, L, H * 1.3},
+  local n = sand.generate { scene = scene, region = {0.0005, 0.0005, L, H},
                             radius = {min = 0.002, max = 0.003}, layout = "dense",
                             material = glass, seed = seed }
   scene:front { direction = {1, 0}, percentile = 0.95 }

@@ -17,6 +17,8 @@ add_library(sand_gui_core STATIC
   view_export.cpp
   main_window.cpp
   bench.cpp
+  probe_values.cpp
+  probe_dock.cpp
 )
 set_target_properties(sand_gui_core PROPERTIES AUTOMOC ON)
 target_include_directories(sand_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "probe_values.hpp"
+
 namespace sand::gui {
 
 int Frame::index_of(int block_id) const {
@@ -49,6 +51,7 @@ FramePtr capture_frame(const dem::Simulation& sim, const FrameStats& st) {
   f->energy = sim.energy();
   f->profile = sim.profile();
   f->max_overlap_ratio = sim.max_overlap_ratio();
+  f->probes = capture_probes(sim);
   for (const dem::Material& m : sim.scene().materials) f->material_names.push_back(m.name);
 
   const dem::BlockArrays& B = sim.blocks();

@@ -29,6 +29,7 @@ struct WallLine {
 
 // Polygon outlines by block id, relative to the centroid at angle 0 (empty for discs).
 using PolygonShapes = std::vector<std::vector<dem::Vec2>>;
+struct ProbeValues;  // probe_values.hpp
 
 struct Frame {
   std::uint64_t serial = 0;        // increases with every published frame
@@ -61,6 +62,7 @@ struct Frame {
   double max_fn = 0.0;             // N
   std::vector<WallLine> walls;     // alive walls only
   dem::Box bounds;                 // m, blocks and walls
+  std::shared_ptr<const ProbeValues> probes;  // the probes now (probe_values.hpp)
 
   std::size_t size() const { return x.size(); }
   int index_of(int block_id) const;  // -1 if absent

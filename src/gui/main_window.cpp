@@ -21,6 +21,7 @@
 #include "info_panel.hpp"
 #include "plot/chart_export.hpp"
 #include "plot/energy_chart.hpp"
+#include "probe_dock.hpp"
 #include "scene_view.hpp"
 #include "session.hpp"
 #include "view_export.hpp"
@@ -114,6 +115,9 @@ void MainWindow::createDocks() {
   cv->setRenderHint(QPainter::Antialiasing);
   cv->setMinimumHeight(230);
   plot_dock_ = dock(this, tr("Energy"), QStringLiteral("plot-dock"), cv, Qt::BottomDockWidgetArea);
+  probes_ = new ProbeDock;
+  tabifyDockWidget(plot_dock_, dock(this, tr("Probes"), QStringLiteral("probe-dock"), probes_, Qt::BottomDockWidgetArea));
+  plot_dock_->raise();
   connect(display_, &DisplayPanel::optionsChanged, view_, &SceneView::setOptions);
   connect(display_, &DisplayPanel::intervalChanged, session_, &Session::setDisplayInterval);
 }
@@ -250,6 +254,7 @@ void MainWindow::onFrame(const FramePtr& f) {
   const dem::Energy& e = f->energy;
   history_.add({f->time, e.kinetic, e.potential, e.strain, e.dissipated, e.boundary_work, e.removed});
   history_dirty_ = true;
+  probes_->addFrame(*f, tracked_);
 }
 
 void MainWindow::refreshPanels() {
@@ -260,6 +265,7 @@ void MainWindow::refreshPanels() {
   info_->showFrame(f, tracked_);
   time_label_->setText(tr("t = %1 s  step %2").arg(f.time, 0, 'g', 6).arg(f.step));
   rate_label_->setText(f.running ? tr("%1 steps/s").arg(f.steps_per_second, 0, 'f', 0) : QString());
+  probes_->refresh();  // draws only when visible and new values came
   if (history_dirty_ && plot_dock_->isVisible() && (++chart_tick_ % 5 == 0 || !f.running)) {
     chart_->setHistory(history_);
     history_dirty_ = false;

@@ -26,6 +26,7 @@ class Session;
 class SceneView;
 class InfoPanel;
 class DisplayPanel;
+class ProbeDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -72,6 +73,7 @@ class MainWindow : public QMainWindow {
   FramePtr shown_;          // the newest frame the view took
   std::uint64_t panel_serial_ = 0;
   int tracked_ = -1;
+  ProbeDock* probes_ = nullptr;  // the probe plot dock (probe_dock.hpp)
   int selected_block_ = -1, selected_wall_ = -1;
   QString pending_path_;    // the file being opened (added to recent files once it opens)
   QTimer* panel_timer_;

@@ -15,6 +15,7 @@ sand_gui_test(test_gui_worker)
 sand_gui_test(test_gui_render)
 sand_gui_test(test_gui_view)
 sand_gui_test(test_plot)
+sand_gui_test(test_probe_dock)
 
 # Without a display `sand` must say so, point to sand-run, and exit with status 4.
 add_test(NAME test_gui_no_display
