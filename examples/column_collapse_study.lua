@@ -88,12 +88,12 @@ for k = 0, 40 do
   small[#small + 1], large[#large + 1] = {a, 1.2 * a}, {a, 1.9 * a ^ (2 / 3)}
 end
 local ok, err = pcall(sand.plot, {
-  file = "runout.png", title = string.format("Column collapse: run-out vs aspect ratio (rolling = %g)", rolling),
+  file = "runout.png", title = string.format("Column collapse: run-out vs aspect ratio, rolling = %g; lines: Lajeunesse et al. 2005", rolling),
   x_label = "aspect ratio a = H / L", y_label = "dL / L", log_x = true, log_y = true,
   series = { { name = "main mass (mean)", points = main_pts, markers = true },
              { name = "main mass (min)", points = lo_pts, markers = true },
              { name = "main mass (max)", points = hi_pts, markers = true },
-             { name = "95th-percentile front (mean)", points = p95_pts, markers = true },
-             { name = "1.2 a (Lajeunesse 2005, small a)", points = small },
-             { name = "1.9 a^(2/3) (large a)", points = large } } })
+             { name = "95% front (mean)", points = p95_pts, markers = true },
+             { name = "1.2 a", points = small },
+             { name = "1.9 a^(2/3)", points = large } } })
 if not ok then print(err) end

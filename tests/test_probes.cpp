@@ -189,6 +189,11 @@ TEST_CASE("front, deposit and segregation of hand-placed discs", "[probes]") {
   test::disc(sc, 0.5, r, r);
   test::disc(sc, 0.5 + 1.9 * r, r, r);
   test::disc(sc, 1.0, r, r);
+  // Near-contacts: a disc 0.05 r from the pair's second disc joins it (gap 0.1 r by default,
+  // wider than the search margin), one 0.5 r beyond that does not.
+  const double x3 = 0.5 + 1.9 * r + 2.05 * r;
+  test::disc(sc, x3, r, r);
+  test::disc(sc, x3 + 2.5 * r, r, r);
   sc.probes.front = true;
   sc.probes.front_spec.percentile = 0.5;
   sc.probes.front_spec.bin = 0.05;
@@ -201,14 +206,19 @@ TEST_CASE("front, deposit and segregation of hand-placed discs", "[probes]") {
   CHECK(f.main_front == Approx(5 * 1.9 * r + r));
   CHECK(f.main_rear == Approx(-r));
   CHECK(f.max_front == Approx(1.0 + r));
-  CHECK(f.blocks == 15);
-  // 15 centres: the median is the 8th smallest: x of the 4th column (two discs per column).
-  CHECK(f.percentile_front == Approx(3 * 1.9 * r));
+  CHECK(f.blocks == 17);
+  // 17 centres: the median is the 9th smallest: x of the 5th column (two discs per column).
+  CHECK(f.percentile_front == Approx(4 * 1.9 * r));
+  const Groups groups = contact_groups(sim.world(), 0.1);
+  CHECK(groups.size.size() == 4);  // the main mass, the pair and its neighbour, two lone discs
+  CHECK(groups.label[15] == groups.label[13]);
+  CHECK(groups.label[16] != groups.label[15]);
+  CHECK(groups.size[groups.label[12]] == 3);
   // Deposit bins of 0.05 m from -0.05: the main mass lies in [-0.05, 0) and [0, 0.05), ...
   const auto bins = measure_deposit(sim.world(), P.front_spec);
   int total = 0;
   for (const DepositBin& b : bins) total += b.count;
-  CHECK(total == 15);
+  CHECK(total == 17);
   const DepositBin* first = nullptr;
   for (const DepositBin& b : bins)
     if (b.s_lo <= 0.0 && b.s_hi > 0.0) first = &b;
@@ -218,7 +228,7 @@ TEST_CASE("front, deposit and segregation of hand-placed discs", "[probes]") {
   CHECK(first->thickness == Approx(r + 1.425 * r + 0.5 * r));
   // Segregation: large discs at y = r, small at y = 2.425 r: small ones are 1.425 r higher.
   const SegregationSample& g = P.segregations.at(0);
-  CHECK(g.large == 9);
+  CHECK(g.large == 11);
   CHECK(g.small == 6);
   CHECK(g.split == Approx(0.75 * r));
   CHECK(g.large_y == Approx(r));

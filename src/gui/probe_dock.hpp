@@ -12,6 +12,7 @@
 
 #include "frame.hpp"
 #include "plot/line_chart.hpp"
+#include "probe/station.hpp"
 
 class QComboBox;
 class QChartView;

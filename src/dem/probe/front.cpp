@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 
@@ -33,17 +34,33 @@ Groups contact_groups(const World& w, double gap) {
   const int n = static_cast<int>(B.size());
   std::vector<int> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
-  const BlockPairs& P = w.s.pairs;
-  for (std::size_t p = 0; p < P.size(); ++p) {
-    const int i = P.i[p], j = P.j[p];
-    if (i < 0 || j < 0 || i >= n || j >= n) continue;
-    bool joined = P.active[p] != 0;
-    if (!joined) {
-      const double d = std::hypot(B.x[j] - B.x[i], B.y[j] - B.y[i]);
-      joined = d - B.radius[i] - B.radius[j] <= gap * std::min(B.radius[i], B.radius[j]);
-    }
-    if (joined) join(parent, i, j);
+  // Neighbours from a cell list of our own (cells wider than any joined pair's centre
+  // distance), so joining does not depend on the search's margin or on when it last ran.
+  double rmax = 0.0;
+  for (double r : B.radius) rmax = std::max(rmax, r);
+  const double h = std::max(2.0 * rmax * (1.0 + std::max(gap, 0.0)), 1e-12);
+  std::vector<std::pair<std::int64_t, int>> cell(static_cast<std::size_t>(n));
+  std::vector<std::int64_t> cx(static_cast<std::size_t>(n)), cy(static_cast<std::size_t>(n));
+  constexpr std::int64_t kSide = std::int64_t{1} << 30;  // cells per row in the key
+  for (int k = 0; k < n; ++k) {
+    const double fx = std::floor(B.x[k] / h), fy = std::floor(B.y[k] / h);
+    cx[k] = std::isfinite(fx) ? static_cast<std::int64_t>(std::clamp(fx, -1e9, 1e9)) : 0;
+    cy[k] = std::isfinite(fy) ? static_cast<std::int64_t>(std::clamp(fy, -1e9, 1e9)) : 0;
+    cell[k] = {cy[k] * kSide + cx[k], k};
   }
+  std::sort(cell.begin(), cell.end());
+  for (int k = 0; k < n; ++k)
+    for (std::int64_t dy = -1; dy <= 1; ++dy)
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const std::int64_t key = (cy[k] + dy) * kSide + cx[k] + dx;
+        auto it = std::lower_bound(cell.begin(), cell.end(), std::make_pair(key, -1));
+        for (; it != cell.end() && it->first == key; ++it) {
+          const int j = it->second;
+          if (j <= k) continue;
+          const double d = std::hypot(B.x[j] - B.x[k], B.y[j] - B.y[k]);
+          if (d - B.radius[k] - B.radius[j] <= gap * std::min(B.radius[k], B.radius[j])) join(parent, k, j);
+        }
+      }
   const PolyPairs& Q = w.s.poly_pairs;
   for (std::size_t p = 0; p < Q.size(); ++p)
     if (Q.active[p] && Q.i[p] < n && Q.j[p] < n) join(parent, Q.i[p], Q.j[p]);

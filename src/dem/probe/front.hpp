@@ -2,8 +2,9 @@
 // Rationale: the clarifications ask for the front of the *main mass* (the largest group of
 // blocks joined by contacts) besides a percentile front, because in 2D lone discs keep
 // rolling long after the mass has stopped; both are reported, so a user can say which one a
-// comparison uses. Groups come from a union-find over the block-pair list the contact stage
-// keeps (touching, or closer than FrontSpec::gap smaller radii); polygons join by contact.
+// comparison uses. Groups come from a union-find over neighbouring blocks (a cell list of its
+// own): touching, or closer than FrontSpec::gap times the smaller radius (polygons: by their
+// bounding circles, and by contact).
 #pragma once
 #include <vector>
 
