@@ -2,8 +2,8 @@
 -- chute onto a flat run-out; shear brings the large discs to the surface (kinetic sieving).
 -- Run:   sand-run examples/segregation_flow.lua --out out/segregation --plots
 --        sand examples/segregation_flow.lua --run    (the workbench: colour by stratigraphy)
--- Look at: the printed segregation measure (mean height of large minus small discs, and that
--- difference over the spread of all heights) before and after the flow; segregation.png / .csv
+-- Look at: the printed segregation measure (mean height of large minus small discs, overall
+-- and within narrow vertical columns, which is what tells on a slope) before and after; segregation.png / .csv
 -- (its history); strata.csv (where each band of initial height ended up: mean x and y); in
 -- the workbench, choose "stratigraphy (y0 bands)" in the colour menu to see the bands shear
 -- and fold (large and small discs share one material, so size is what the eye separates).
@@ -33,8 +33,8 @@ local sim = scene:simulate()
 local function report(when)
   local g = sim:probe("segregation")
   print(string.format("%s: %d large, %d small; mean height large %.3f m, small %.3f m, "
-                      .. "difference %.4f m (%.2f of the spread of heights)",
-                      when, g.large, g.small, g.large_y, g.small_y, g.difference, g.index))
+                      .. "difference %.4f m; within 4-radius columns %.4f m",
+                      when, g.large, g.small, g.large_y, g.small_y, g.difference, g.local_difference))
 end
 print(string.format("%d discs", n))
 sim:run { time = 0.4 }

@@ -235,6 +235,7 @@ TEST_CASE("front, deposit and segregation of hand-placed discs", "[probes]") {
   CHECK(g.small_y == Approx(2.425 * r));
   CHECK(g.difference == Approx(-1.425 * r));
   CHECK(g.index < 0.0);
+  CHECK(g.local_difference == Approx(-1.425 * r));  // large and small share every column
 }
 
 TEST_CASE("probes are a stage only when declared and do not change the physics", "[probes]") {

@@ -224,7 +224,8 @@ int sim_probe(lua_State* L) {
         field(L, "small", g.small);
     field(L, "large_y", g.large_y), field(L, "small_y", g.small_y),
         field(L, "difference", g.difference);
-    field(L, "index", g.index);
+    field(L, "index", g.index), field(L, "local_difference", g.local_difference),
+        field(L, "column", g.column);
     lua_createtable(L, static_cast<int>(g.bands.size()), 0);
     for (std::size_t k = 0; k < g.bands.size(); ++k) {
       const dem::BandStat& b = g.bands[k];

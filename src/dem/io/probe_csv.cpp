@@ -113,7 +113,8 @@ std::vector<std::string> write_probe_csvs(const Simulation& sim, const std::stri
     {
       const std::string path = dir + "/segregation.csv";
       File f(path);
-      std::fprintf(f.f, "time,split,large,small,large_y,small_y,difference,index\n");
+      std::fprintf(f.f,
+                   "time,split,large,small,large_y,small_y,difference,index,local_difference\n");
       for (const SegregationSample& x : P->segregations)
         std::fprintf(f.f, "%.9g,%.9g,%d,%d,%.9g,%.9g,%.9g,%.9g\n", x.time, x.split, x.large,
                      x.small, x.large_y, x.small_y, x.difference, x.index);

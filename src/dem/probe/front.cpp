@@ -58,7 +58,8 @@ Groups contact_groups(const World& w, double gap) {
           const int j = it->second;
           if (j <= k) continue;
           const double d = std::hypot(B.x[j] - B.x[k], B.y[j] - B.y[k]);
-          if (d - B.radius[k] - B.radius[j] <= gap * std::min(B.radius[k], B.radius[j])) join(parent, k, j);
+          if (d - B.radius[k] - B.radius[j] <= gap * std::min(B.radius[k], B.radius[j]))
+            join(parent, k, j);
         }
       }
   const PolyPairs& Q = w.s.poly_pairs;
@@ -183,6 +184,32 @@ SegregationSample measure_segregation(const World& w, const SegregationSpec& spe
   out.difference = out.large && out.small ? out.large_y - out.small_y : 0.0;
   const double var = std::max(0.0, syy / n - (sy / n) * (sy / n));
   out.index = var > 0.0 ? out.difference / std::sqrt(var) : 0.0;
+  // Columns: 4 mean radii wide, from the leftmost block.
+  out.column = std::max(4.0 * mean_radius(w), 1e-12);
+  double x0 = B.x[0];
+  for (double x : B.x) x0 = std::min(x0, x);
+  struct Column {
+    int nl = 0, ns = 0;
+    double yl = 0.0, ys = 0.0;
+  };
+  std::vector<Column> cols;
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    const double c = std::floor((B.x[k] - x0) / out.column);
+    if (!(c >= 0.0 && c < 1e7)) continue;
+    const std::size_t i = static_cast<std::size_t>(c);
+    if (i >= cols.size()) cols.resize(i + 1);
+    if (B.radius[k] > out.split)
+      ++cols[i].nl, cols[i].yl += B.y[k];
+    else
+      ++cols[i].ns, cols[i].ys += B.y[k];
+  }
+  double wsum = 0.0, dsum = 0.0;
+  for (const Column& c : cols)
+    if (c.nl > 0 && c.ns > 0) {
+      const double wgt = std::min(c.nl, c.ns);
+      wsum += wgt, dsum += wgt * (c.yl / c.nl - c.ys / c.ns);
+    }
+  out.local_difference = wsum > 0.0 ? dsum / wsum : 0.0;
   return out;
 }
 

@@ -58,6 +58,11 @@ struct SegregationSample {
   double large_y = 0.0, small_y = 0.0;  // m, mean elevation (y) of each
   double difference = 0.0;              // m, large_y - small_y
   double index = 0.0;                   // difference / standard deviation of all elevations
+  // The same difference within vertical columns `column` wide (4 mean radii; the mean over
+  // the columns that hold both sizes, weighted by the smaller count): free of a bed's slope,
+  // which mixes height with distance along a chute.
+  double local_difference = 0.0;  // m
+  double column = 0.0;            // m
   std::vector<BandStat> bands;
 };
 double mean_radius(const World& w);
