@@ -126,10 +126,12 @@ std::vector<std::string> write_probe_plots(const dem::Simulation& sim, const std
                        dir + "/deposit.png"));
   }
   if (P->has_segregation) {
-    plot::Curve d = curve("mean y (large) - mean y (small)");
-    for (const dem::SegregationSample& g : P->segregations) d.points.append({g.time, g.difference});
-    out.push_back(save({"Segregation", "time (s)", "elevation difference (m)", {d}},
-                       dir + "/segregation.png"));
+    plot::Curve d = curve("mean y (large) - mean y (small)"), l = curve("the same within columns");
+    for (const dem::SegregationSample& g : P->segregations)
+      d.points.append({g.time, g.difference}), l.points.append({g.time, g.local_difference});
+    out.push_back(save(
+        {"Segregation (> 0: large discs above)", "time (s)", "elevation difference (m)", {d, l}},
+        dir + "/segregation.png"));
   }
   return out;
 }
