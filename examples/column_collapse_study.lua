@@ -57,7 +57,7 @@ for _, a in ipairs(aspects) do
     s.a = s.a + r.a / seeds
     s.main[#s.main + 1], s.p95[#s.p95 + 1] = r.main, r.p95
     print(string.format("a = %.1f (settled %.2f), seed %d: %d discs, dL/L = %.2f (main mass), %.2f (95%%), "
-                        .. "%d discs outside the main mass, stopped after %.2f s",
+                        .. "%d discs outside the main mass, measured %.2f s after the release",
                         a, r.a, seed, r.n, r.main, r.p95, r.lone, r.t))
   end
   summary[#summary + 1] = s
