@@ -1,5 +1,5 @@
 // sand-run: runs a SAND scene script headless (SCENE-API.md "Running").
-//   sand-run SCENE.lua [--time T | --steps N] [--out DIR] [--every K] [--threads N] [--quiet]
+//   sand-run SCENE.lua [--time T | --steps N] [--out DIR] [--every K] [--threads N] [--quiet] [--plots]
 // Rationale: the command line only; what happens then is in runner.cpp. Every command-line
 // mistake exits with status 2 (CLI11's own codes are not part of the contract).
 #include <CLI/CLI.hpp>
@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "engine threads (0: OpenMP's default)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet,-q", o.quiet, "no progress bar and no summary");
+  app.add_flag("--plots", o.plots, "also write PNG plots of the scene's probes into the output folder");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -27,6 +27,7 @@ class SceneView;
 class InfoPanel;
 class DisplayPanel;
 class EditorUi;
+class ProbeDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -75,6 +76,7 @@ class MainWindow : public QMainWindow {
   FramePtr shown_;          // the newest frame the view took
   std::uint64_t panel_serial_ = 0;
   int tracked_ = -1;
+  ProbeDock* probes_ = nullptr;  // the probe plot dock (probe_dock.hpp)
   int selected_block_ = -1, selected_wall_ = -1;
   QString pending_path_;    // the file being opened (added to recent files once it opens)
   QTimer* panel_timer_;

@@ -9,6 +9,8 @@ add_library(sand_lua STATIC
   bind_fluid.cpp
   bind_generate.cpp
   bind_sim.cpp
+  bind_probes.cpp
+  bind_output.cpp
   script_runner.cpp
   scene_writer.cpp
 )

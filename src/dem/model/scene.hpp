@@ -12,6 +12,7 @@
 
 #include "geometry/vec2.hpp"
 #include "model/fluid_spec.hpp"
+#include "probe/probe_spec.hpp"
 
 namespace dem {
 
@@ -97,6 +98,7 @@ struct Scene {
   std::vector<BlockSpec> blocks;  // block id = index
   std::vector<WallSpec> walls;    // wall id = index
   std::optional<FluidSpec> fluid; // pore fluid (effects/fluid.hpp); absent: none
+  ProbeSpecs probes;              // measurements (probe/probe_spec.hpp); none: no probe stage
 
   int add_material(Material m);
   int add_block(BlockSpec b);
