@@ -1,8 +1,11 @@
 // sand-run: runs a SAND scene script headless (SCENE-API.md "Running").
 //   sand-run SCENE.lua [--time T | --steps N] [--out DIR] [--every K] [--threads N] [--quiet]
+//            [--checkpoint-every N]
+//   sand-run --restart FILE.sandck (--time T | --steps N) [same options]
 // Rationale: the command line only; what happens then is in runner.cpp. Every command-line
 // mistake exits with status 2 (CLI11's own codes are not part of the contract).
 #include <CLI/CLI.hpp>
+#include <cstdio>
 
 #include "runner.hpp"
 
@@ -11,7 +14,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Runs a SAND scene script without the workbench: VTK frames, stats.csv, checkpoints.",
       "sand-run"};
-  app.add_option("scene", o.scene, "the scene script (.lua)")->required()->check(CLI::ExistingFile);
+  auto* scene = app.add_option("scene", o.scene, "the scene script (.lua); not with --restart")
+                    ->check(CLI::ExistingFile);
   auto* time =
       app.add_option("--time", o.time, "simulated time to run, s (caps a script that runs itself)")
           ->check(CLI::PositiveNumber);
@@ -26,11 +30,27 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "engine threads (0: OpenMP's default)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet,-q", o.quiet, "no progress bar and no summary");
+  app.add_option("--checkpoint-every", o.checkpoint_every,
+                 "steps between checkpoints, written atomically to OUT/checkpoint.sandck (the "
+                 "previous one stays valid until the new one is complete)")
+      ->check(CLI::PositiveNumber);
+  auto* restart =
+      app.add_option("--restart", o.restart,
+                     "continue the simulation saved in this checkpoint, bit-identically; "
+                     "--steps N / --time T then give the end of the whole run (step N, time T), "
+                     "not what is added")
+          ->check(CLI::ExistingFile);
+  restart->excludes(scene);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : sand::cli::kExitUsage;
+  }
+  if (o.scene.empty() && o.restart.empty()) {
+    std::fprintf(stderr, "sand-run: give a scene script (or --restart FILE)\n%s",
+                 app.help().c_str());
+    return sand::cli::kExitUsage;
   }
   o.has_time = time->count() > 0;
   o.has_steps = steps->count() > 0;

@@ -63,6 +63,7 @@ class Driver {
     sim_time_ += sim.dt();
     particle_steps_ += static_cast<double>(sim.blocks().size());
     if (out_) out_->after_step(sim);
+    if (o_.checkpoint_every > 0 && sim.steps() % o_.checkpoint_every == 0) checkpoint(sim);
     progress_.update(fraction(), steps_, sim_time_);
     return true;
   }
@@ -103,7 +104,8 @@ class Driver {
     progress_.clear();
     std::fprintf(stderr, "%s\n", msg.c_str());
     if (!sim) return kExitUnstable;
-    const fs::path beside = fs::path(o_.scene).parent_path() / "last-good.sandck";
+    const fs::path beside =
+        fs::path(o_.scene.empty() ? o_.restart : o_.scene).parent_path() / "last-good.sandck";
     for (const fs::path& path : {fs::path(o_.out) / "last-good.sandck", beside}) {
       try {
         std::error_code ec;
@@ -126,6 +128,14 @@ class Driver {
     std::fwrite(s.data(), 1, s.size(), stdout);
     std::fputc('\n', stdout);
     std::fflush(stdout);
+  }
+
+  // --checkpoint-every: OUT/checkpoint.sandck, atomically (the previous one stays whole until
+  // the new one is complete and renamed over it).
+  void checkpoint(const dem::Simulation& sim) {
+    const fs::path path = fs::path(o_.out) / "checkpoint.sandck";
+    fs::create_directories(fs::path(o_.out));
+    sim.write_checkpoint(path.string());
   }
 
   void clear_progress() { progress_.clear(); }
@@ -190,6 +200,40 @@ int run_returned(const CliOptions& o, const lua::ScriptResult& res, Driver& d) {
   return kExitOk;
 }
 
+// --restart FILE: the checkpoint's simulation, run by sand-run up to step N (--steps N) or to
+// the step an uninterrupted run for --time T would end at, so a restarted run ends where the
+// original would have, bit-identically.
+int run_restart(const CliOptions& o) {
+  if (!o.has_steps && !o.has_time) {
+    std::fprintf(stderr,
+                 "sand-run: --restart needs --steps N or --time T (where the whole run ends)\n");
+    return kExitUsage;
+  }
+  std::shared_ptr<dem::Simulation> sim;
+  try {
+    dem::SimulationOptions so;
+    so.threads = o.threads;
+    sim = std::make_shared<dem::Simulation>(dem::Simulation::read_checkpoint(o.restart, so));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitScript;
+  }
+  const std::uint64_t end =
+      o.has_steps ? o.steps
+                  : static_cast<std::uint64_t>(std::ceil(o.time / sim->dt() * (1.0 - 1e-12)));
+  const std::uint64_t n = end > sim->steps() ? end - sim->steps() : 0;
+  Driver d(o, false);
+  d.run_for(n);
+  d.attach(*sim);
+  try {
+    sim->run(n, [&]() { return d.after_step(*sim); });
+  } catch (const dem::UnstableError& e) {
+    return d.unstable(e.what(), sim);
+  }
+  d.finish(sim.get());
+  return kExitOk;
+}
+
 int run_script(const CliOptions& o) {
   Driver d(o, true);
   lua::ScriptOptions so;
@@ -230,7 +274,7 @@ int run_script(const CliOptions& o) {
 int run(const CliOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   try {
-    return run_script(o);
+    return o.restart.empty() ? run_script(o) : run_restart(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sand-run: %s\n", e.what());
     return kExitScript;

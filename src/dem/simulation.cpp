@@ -166,12 +166,21 @@ void Simulation::build(State* restored) {
   w.dashpot = w.table.any_damping();
   w.friction = w.table.any_friction();
   w.walls = compile_walls(sc.walls, 2.0 * w.r_max + w.margin, w.r_min);
+  bool moving = false, timed = false;
+  for (const WallSpec& ws : sc.walls) {
+    moving |= ws.velocity.x != 0.0 || ws.velocity.y != 0.0;
+    timed |= std::isfinite(ws.remove_at);
+  }
+  WallPieces rest_walls;  // moving walls are placed from the walls as compiled
+  if (moving) rest_walls = w.walls;
   if (!restored) {
     w.s.wall_offset.assign(sc.walls.size(), Vec2{});
     w.s.wall_alive.assign(sc.walls.size(), 1);
   } else {
     for (std::size_t id = 0; id < sc.walls.size(); ++id) {
-      translate_wall(w.walls, static_cast<int>(id), w.s.wall_offset[id]);
+      const Vec2 off = w.s.wall_offset[id];
+      if (moving) place_wall(w.walls, rest_walls, static_cast<int>(id), off);
+      else if (off.x != 0.0 || off.y != 0.0) translate_wall(w.walls, static_cast<int>(id), off);
     }
   }
   for (std::size_t id = 0; id < sc.walls.size(); ++id) w.walls.wall_alive[id] = w.s.wall_alive[id];
@@ -209,12 +218,7 @@ void Simulation::build(State* restored) {
   // The pipeline: only the stages this scene calls for.
   stages_.clear();
   stages_.push_back(std::make_unique<DriftStage>());
-  bool moving = false, timed = false;
-  for (const WallSpec& ws : sc.walls) {
-    moving |= ws.velocity.x != 0.0 || ws.velocity.y != 0.0;
-    timed |= std::isfinite(ws.remove_at);
-  }
-  if (moving) stages_.push_back(std::make_unique<MovingWalls>());
+  if (moving) stages_.push_back(std::make_unique<MovingWalls>(std::move(rest_walls)));
   if (timed) stages_.push_back(std::make_unique<TimedWalls>());
   stages_.push_back(std::make_unique<SearchStage>());
   stages_.push_back(std::make_unique<ContactStage>(w));

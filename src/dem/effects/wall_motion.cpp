@@ -23,8 +23,8 @@ void MovingWalls::run(World& w) {
     const Vec2 v = w.walls.wall_velocity[id];
     if (v.x == 0.0 && v.y == 0.0) continue;
     const Vec2 d = v * w.dt;
-    translate_wall(w.walls, static_cast<int>(id), d);
     w.s.wall_offset[id] += d;
+    place_wall(w.walls, rest_, static_cast<int>(id), w.s.wall_offset[id]);
     vmax = std::max(vmax, norm(v));
   }
   w.travel += vmax * w.dt;

@@ -7,6 +7,8 @@
 #include <system_error>
 #include <tuple>
 
+#include <unistd.h>
+
 #include "io/binary_io.hpp"
 #include "simulation.hpp"
 #include "world.hpp"
@@ -262,7 +264,9 @@ void write_file_atomic(const std::string& path, const std::vector<char>& bytes) 
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw std::runtime_error("cannot write " + tmp);
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
+    // Flushed to the disk before the rename, so a power cut cannot leave a renamed but empty file.
+    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0 &&
+                    ::fsync(::fileno(f)) == 0;
     std::fclose(f);
     if (!ok) throw std::runtime_error("cannot write " + tmp);
   }

@@ -216,4 +216,21 @@ void translate_wall(WallPieces& wp, int w, Vec2 d) {
     if (c.wall == w) c.p += d;
 }
 
+void place_wall(WallPieces& wp, const WallPieces& rest, int w, Vec2 offset) {
+  for (std::size_t k = 0; k < wp.pieces.size(); ++k) {
+    WallPiece& p = wp.pieces[k];
+    if (p.wall != w) continue;
+    const WallPiece& r = rest.pieces[k];
+    p.a = r.a + offset;
+    p.b = r.b + offset;
+    p.la = r.la + offset;
+    p.lb = r.lb + offset;
+    p.center = r.center + offset;
+  }
+  std::vector<Vec2>& lines = wp.wall_lines[w];
+  for (std::size_t k = 0; k < lines.size(); ++k) lines[k] = rest.wall_lines[w][k] + offset;
+  for (std::size_t k = 0; k < wp.corners.size(); ++k)
+    if (wp.corners[k].wall == w) wp.corners[k].p = rest.corners[k].p + offset;
+}
+
 }  // namespace dem

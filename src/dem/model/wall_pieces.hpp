@@ -76,5 +76,10 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
 
 // Translates every piece of wall `w` by d.
 void translate_wall(WallPieces& wp, int w, Vec2 d);
+// Puts wall `w` at `offset` from where it is in `rest` (the walls as compiled): its pieces,
+// lines and corners become rest + offset. Moving walls are placed this way each step, not
+// translated by v dt, so their geometry is a function of the offset alone and a restarted
+// run (which places them from the checkpoint's offset) continues bit-identically.
+void place_wall(WallPieces& wp, const WallPieces& rest, int w, Vec2 offset);
 
 }  // namespace dem
