@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "runner.hpp"
+#include "validators.hpp"
 
 int main(int argc, char** argv) {
   sand::cli::CliOptions o;
@@ -18,22 +19,22 @@ int main(int argc, char** argv) {
                     ->check(CLI::ExistingFile);
   auto* time =
       app.add_option("--time", o.time, "simulated time to run, s (caps a script that runs itself)")
-          ->check(CLI::PositiveNumber);
+          ->check(sand::cli::seconds());
   auto* steps = app.add_option("--steps", o.steps, "steps to run (caps a script that runs itself)")
-                    ->check(CLI::NonNegativeNumber);
+                    ->check(sand::cli::whole_number(0));
   time->excludes(steps);
   app.add_option("--out", o.out, "output folder (frames/, series.pvd, stats.csv)")
       ->capture_default_str();
   app.add_option("--every", o.every, "steps between frames")
-      ->check(CLI::PositiveNumber)
+      ->check(sand::cli::whole_number(1, 1'000'000'000))
       ->capture_default_str();
   app.add_option("--threads", o.threads, "engine threads (0: OpenMP's default)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sand::cli::whole_number(0, 4096));
   app.add_flag("--quiet,-q", o.quiet, "no progress bar and no summary");
   app.add_option("--checkpoint-every", o.checkpoint_every,
                  "steps between checkpoints, written atomically to OUT/checkpoint.sandck (the "
                  "previous one stays valid until the new one is complete)")
-      ->check(CLI::PositiveNumber);
+      ->check(sand::cli::whole_number(1));
   auto* restart =
       app.add_option("--restart", o.restart,
                      "continue the simulation saved in this checkpoint, bit-identically; "

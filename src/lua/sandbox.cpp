@@ -356,7 +356,17 @@ int raise_fatal(lua_State* L) {
 int message_handler(lua_State* L) {
   if (lua_type(L, 1) == LUA_TSTRING) return 1;
   if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
-  lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  // error({...}) or error(nil): no message, but the user's line is still known.
+  // Plain buffers only: lua_pushfstring may raise, and must not skip a destructor.
+  char head[1024] = "";
+  {
+    const Where w = where(L);
+    if (w.line > 0) std::snprintf(head, sizeof head, "%s:%d: ", w.file.c_str(), w.line);
+  }
+  if (head[0])
+    lua_pushfstring(L, "%serror raised with a %s value, not a message", head, luaL_typename(L, 1));
+  else
+    lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
   return 1;
 }
 

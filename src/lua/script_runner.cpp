@@ -64,9 +64,11 @@ ScriptError make_error(const Context& c, std::string msg) {
   std::string file, rest;
   int line = 0;
   if (!split_position(msg, file, line, rest)) {
-    ScriptError e(msg);
+    // No line known (a binary chunk refused at load, say): still name the script.
+    file = c.main_chunk.size() > 1 ? c.main_chunk.substr(1) : c.main_chunk;
+    ScriptError e(file.empty() || msg.rfind(file + ": ", 0) == 0 ? msg : file + ": " + msg);
     e.message = msg;
-    e.file = c.main_chunk.size() > 1 ? c.main_chunk.substr(1) : c.main_chunk;
+    e.file = file;
     return e;
   }
   // Lua shortens long chunk names to "...tail": give the whole path back.

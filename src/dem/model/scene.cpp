@@ -26,7 +26,8 @@ int Scene::add_material(Material m) {
 }
 
 int Scene::add_block(BlockSpec b) {
-  require(finite(b.position), "block position must be finite", "x");
+  require(std::isfinite(b.position.x), "block position must be finite", "x");
+  require(std::isfinite(b.position.y), "block position must be finite", "y");
   require(finite(b.velocity), "block velocity must be finite", "velocity");
   require(std::isfinite(b.spin), "block spin must be finite", "spin");
   require(std::isfinite(b.angle), "block angle must be finite", "angle");
