@@ -88,6 +88,9 @@ class Simulation {
   void write_checkpoint(const std::string& path) const;
   void write_checkpoint(const std::string& path, const State& s) const;
   static Simulation read_checkpoint(const std::string& path, SimulationOptions opt = {});
+  // The same from the bytes of a checkpoint file; `name` prefixes the messages.
+  static Simulation read_checkpoint_bytes(const std::vector<char>& bytes, const std::string& name,
+                                          SimulationOptions opt = {});
 
   World& world();  // internals, for tests and benchmarks
   const World& world() const;

@@ -294,15 +294,23 @@ void Simulation::write_checkpoint(const std::string& path, const State& s) const
 }
 
 Simulation Simulation::read_checkpoint(const std::string& path, SimulationOptions opt) {
-  const std::vector<char> bytes = io::read_file(path);
+  return read_checkpoint_bytes(io::read_file(path), path, opt);
+}
+
+Simulation Simulation::read_checkpoint_bytes(const std::vector<char>& bytes, const std::string& name,
+                                             SimulationOptions opt) {
   Scene sc;
   State s;
   try {
     io::decode_checkpoint(bytes, sc, s);
   } catch (const io::FormatError& e) {
-    throw io::FormatError(path + ": " + e.what());
+    throw io::FormatError(name + ": " + e.what());
   }
-  return Simulation(std::move(sc), &s, opt);
+  try {
+    return Simulation(std::move(sc), &s, opt);
+  } catch (const SceneError& e) {  // the state does not fit the scene it carries
+    throw io::FormatError(name + ": invalid checkpoint: " + e.what());
+  }
 }
 
 }  // namespace dem

@@ -1,0 +1,2 @@
+local scene = sand.scene {}
+return scene

@@ -1,0 +1,1 @@
+local scene = sand.scene { damping = { kind = "strong" } }

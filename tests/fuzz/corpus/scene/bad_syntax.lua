@@ -1,0 +1,2 @@
+local scene = sand.scene {
+scene:material { density = 1 }

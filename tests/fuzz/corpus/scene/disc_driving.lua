@@ -1,0 +1,8 @@
+local scene = sand.scene {}
+local rock = scene:material { density = 2650, kn = 1e6, friction = 0.5, restitution = 0.5 }
+scene:segment { from = {-1, 0}, to = {1, 0} }
+scene:disc { x = 0, y = 0.02, radius = 0.01, velocity = {1, 0}, spin = 3 }
+local sim = scene:simulate()
+sim:run { steps = 50 }
+print(sim.steps, sim:energy().kinetic)
+for _, b in ipairs(sim:blocks()) do print(b.id, b.x, b.y) end

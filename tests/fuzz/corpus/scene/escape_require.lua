@@ -1,0 +1,2 @@
+require "os"
+require "../../etc/passwd"
