@@ -2,8 +2,8 @@
 // through the same entry function as the libFuzzer target, built with the normal compiler.
 // Each must come back clean (accepted, or refused with a message), never crash; and the
 // corpus must hold both kinds, so the entries' checks are really exercised.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iterator>

@@ -192,6 +192,13 @@ void Simulation::build(State* restored) {
       if (C.group[k] < 0 || C.group[k] >= ng || C.lo[k] < 0 || C.hi[k] < C.lo[k] || C.hi[k] >= np ||
           (C.feature[k] >= kCornerFeature && C.feature[k] - kCornerFeature >= nc))
         throw SceneError("checkpoint: a polygon-wall contact does not match the walls", "checkpoint");
+    const WallContacts& D = w.s.wall_contacts;  // disc-wall contacts: sorted by (block, group)
+    const auto nb = static_cast<std::int32_t>(w.s.blocks.size());
+    for (std::size_t k = 0; k < D.size(); ++k)
+      if (D.block[k] < 0 || D.block[k] >= nb || D.group[k] < 0 || D.group[k] >= ng || D.piece[k] < -1 ||
+          D.piece[k] >= np ||
+          (k > 0 && (D.block[k - 1] > D.block[k] || (D.block[k - 1] == D.block[k] && D.group[k - 1] >= D.group[k]))))
+        throw SceneError("checkpoint: a wall contact does not match the walls or the blocks", "checkpoint");
   }
   w.search = make_search(sc.settings.search);
   run_search(w);

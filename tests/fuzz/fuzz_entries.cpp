@@ -44,7 +44,9 @@ void exercise(dem::Simulation& sim, std::uint64_t steps) {
   (void)sim.energy(), (void)sim.contacts(), (void)sim.state_hash(), (void)sim.max_overlap_ratio();
 }
 
-Outcome refused(const std::string& msg) { return {false, msg.empty() ? "(no message)" : msg}; }
+Outcome refused(const std::string& msg) {
+  return {false, msg.empty() ? "(no message)" : msg};
+}
 
 }  // namespace
 
