@@ -9,7 +9,10 @@ JOBS=${JOBS:-$(nproc)}
 start=$(date +%s)
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSAND_SANITIZE=ON -DSAND_GUI=OFF \
   -DSAND_WERROR=ON >/dev/null
-cmake --build build-asan -j "${JOBS}"
+# Only what the unit tests run (their executables are named as the tests, and sand-run):
+# the benchmarks and the stability cases are not run here.
+targets=$(cd build-asan && ctest -N -L unit | sed -n 's/^ *Test *#[0-9]*: *//p')
+cmake --build build-asan -j "${JOBS}" --target sand-run ${targets}
 built=$(date +%s)
 # Leaks are reported too; the first error of either sanitizer ends the test with a failure.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1}

@@ -214,6 +214,19 @@ TEST_CASE("restart: local, viscous and adaptive damping continue bit-identically
   }
 }
 
+TEST_CASE("restart: spatial re-ordering and the reference searches continue bit-identically",
+          "[restart]") {
+  Scene reorder = disc_pile(DampingKind::Local, 0.1);
+  reorder.settings.reorder_every = 700;  // a re-ordering in each half
+  CHECK(check_restart(reorder, 1000, "reorder") > 20);
+  for (const SearchMethod m : {SearchMethod::Grid, SearchMethod::AllPairs}) {
+    INFO(to_string(m));
+    Scene s = disc_pile(DampingKind::Local, 0.1);
+    s.settings.search = m;
+    CHECK(check_restart(s, 1000, "search_" + to_string(m)) > 20);
+  }
+}
+
 TEST_CASE("restart: damaged files are refused with a message, never a crash", "[restart]") {
   Simulation sim(disc_pile());
   sim.run(200);
