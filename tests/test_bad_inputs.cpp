@@ -145,6 +145,15 @@ const std::vector<Case>& cases() {
       {"spline_curvature",
        H + "scene:spline { points = {{0, 0}, {1, 1}, {2, 0}}, max_curvature = -1 }\n", 3,
        "max_curvature", "> 0"},
+      {"wall_far_too_long",  // found by fuzz_checkpoint: billions of pieces
+       H + "scene:segment { from = {-1e9, 0}, to = {1e9, 0} }\nscene:disc { x = 0, y = 0.01, "
+           "radius = 0.001 }\n"
+           "local sim = scene:simulate()\n",
+       5, "points", "pieces"},
+      {"arc_far_too_long",
+       H + "scene:arc { center = {0, 0}, radius = 1e9, from = 0, to = 180 }\n"
+           "scene:disc { x = 0, y = 0.01, radius = 0.001 }\nlocal sim = scene:simulate()\n",
+       5, "radius", "pieces"},
       // Polygons (validated at the scene:polygon call).
       {"polygon_empty", H + "scene:polygon { vertices = {} }\n", 3, "vertices", ""},
       {"polygon_two_vertices", H + "scene:polygon { vertices = {{0, 0}, {1, 0}} }\n", 3, "vertices",

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "geometry/spline.hpp"
 
@@ -29,10 +30,29 @@ Box WallPiece::bounds() const {
 
 namespace {
 
+// All walls together are cut into at most this many pieces: a wall far longer than the blocks
+// are small (a typo in a script, a crafted checkpoint) is an error naming it, not gigabytes of
+// pieces (or an overflowing piece count).
+constexpr double kMaxWallPieces = 20'000'000;
+
+// The pieces `length` (m) needs, checked against what is left of the budget.
+int piece_count(const WallPieces& wp, double length, double max_piece, int wall, const char* key) {
+  const double n = std::max(1.0, std::ceil(length / max_piece));
+  if (!(n <= kMaxWallPieces - static_cast<double>(wp.pieces.size()))) {
+    char msg[300];
+    std::snprintf(msg, sizeof msg,
+                  "wall %d would be cut into more than %.0f pieces in all: it is %.4g m long and a "
+                  "piece is at most %.4g m (the largest block's diameter plus the search margin)",
+                  wall, kMaxWallPieces, length, max_piece);
+    throw SceneError(msg, key);
+  }
+  return static_cast<int>(n);
+}
+
 // Appends the line a->b cut into pieces no longer than max_piece.
 void add_segment_pieces(WallPieces& wp, Vec2 a, Vec2 b, int wall, double max_piece) {
   const double len = norm(b - a);
-  const int n = std::max(1, static_cast<int>(std::ceil(len / max_piece)));
+  const int n = piece_count(wp, len, max_piece, wall, "points");
   for (int k = 0; k < n; ++k) {
     WallPiece p;
     p.kind = PieceKind::Segment;
@@ -159,8 +179,8 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
         if (sweep <= 0.0) sweep = 2 * kPi;  // from == to (mod 360): a full circle
         if (std::abs(s.to_deg - s.from_deg) >= 360.0) sweep = 2 * kPi;
         const double arc_len = sweep * s.radius;
-        const int n = std::max({1, static_cast<int>(std::ceil(arc_len / max_piece)),
-                                static_cast<int>(std::ceil(sweep / (0.5 * kPi)))});
+        const int n = std::max(piece_count(wp, arc_len, max_piece, wid, "radius"),
+                               static_cast<int>(std::ceil(sweep / (0.5 * kPi))));
         const int group = static_cast<int>(wp.groups.size());
         for (int k = 0; k < n; ++k) {
           WallPiece p;
