@@ -27,6 +27,11 @@ endif()
 if(SAND_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC warns that members of std::function inside libstdc++'s <regex> (through Catch2) "may be
+  # used uninitialized" when the sanitizers instrument it: false positives, as GCC's manual warns.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(SAND_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -218,6 +218,10 @@ void get_state(Reader& in, State& s, const Scene& sc, unsigned version) {
     if (s.blocks.material[k] >= sc.materials.size()) throw FormatError("block material out of range");
     if (!(s.blocks.radius[k] > 0.0) || !(s.blocks.inv_mass[k] > 0.0) || !(s.blocks.inv_inertia[k] > 0.0))
       throw FormatError("block with a non-positive radius or mass");
+    const BlockArrays& B = s.blocks;
+    for (const double v : {B.x[k], B.y[k], B.vx[k], B.vy[k], B.angle[k], B.spin[k], B.radius[k], B.inv_mass[k],
+                           B.inv_inertia[k]})
+      if (!std::isfinite(v)) throw FormatError("block " + std::to_string(k) + " has a non-finite state");
   }
   if (version >= 2) get_polygons(in, s);  // shapes, block kinds, polygon contact lists
   else check_block_kinds(s);              // version 1: discs only (no shapes)

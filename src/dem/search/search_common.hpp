@@ -29,26 +29,31 @@ struct CellFrame {
     f.size = 2.0 * in.r_max + in.margin;
     f.x0 = xl;
     f.y0 = yl;
-    f.ncx = static_cast<std::int64_t>(std::floor((xh - xl) / f.size)) + 1;
-    f.ncy = static_cast<std::int64_t>(std::floor((yh - yl) / f.size)) + 1;
+    f.ncx = cells((xh - xl) / f.size);
+    f.ncy = cells((yh - yl) / f.size);
     return f;
   }
-  std::int64_t col(double x) const {
-    return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - x0) / size), 0, ncx - 1);
+  // Cells spanning `extent` cell sizes; capped (and NaN-safe) so the counts and the indices
+  // below never overflow, whatever the positions (a block flung far away, a crafted checkpoint).
+  static constexpr double kMaxCells = 1e15;
+  static std::int64_t cells(double extent) {
+    return extent >= 0.0 && extent < kMaxCells ? static_cast<std::int64_t>(std::floor(extent)) + 1
+                                               : static_cast<std::int64_t>(kMaxCells);
   }
-  std::int64_t row(double y) const {
-    return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - y0) / size), 0, ncy - 1);
+  static std::int64_t index(double c, std::int64_t n) {
+    return c > 0.0 ? (c < static_cast<double>(n - 1) ? static_cast<std::int64_t>(c) : n - 1) : 0;
   }
+  std::int64_t col(double x) const { return index((x - x0) / size, ncx); }
+  std::int64_t row(double y) const { return index((y - y0) / size, ncy); }
   // Cells whose blocks may reach the box grown by `reach`; false if none does.
   bool range(const Box& b, double reach, CellRange& r) const {
     const double lx = (b.lo.x - reach - x0) / size, hx = (b.hi.x + reach - x0) / size;
     const double ly = (b.lo.y - reach - y0) / size, hy = (b.hi.y + reach - y0) / size;
     if (hx < 0 || hy < 0 || lx >= static_cast<double>(ncx) || ly >= static_cast<double>(ncy))
       return false;
-    r.x0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(lx)));
-    r.y0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(ly)));
-    r.x1 = std::min<std::int64_t>(ncx - 1, static_cast<std::int64_t>(std::floor(hx)));
-    r.y1 = std::min<std::int64_t>(ncy - 1, static_cast<std::int64_t>(std::floor(hy)));
+    if (!(lx <= hx && ly <= hy)) return false;  // NaN
+    r.x0 = index(std::floor(lx), ncx), r.y0 = index(std::floor(ly), ncy);
+    r.x1 = index(std::floor(hx), ncx), r.y1 = index(std::floor(hy), ncy);
     return true;
   }
 };
