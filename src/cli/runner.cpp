@@ -218,9 +218,12 @@ int run_restart(const CliOptions& o) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitScript;
   }
-  const std::uint64_t end =
-      o.has_steps ? o.steps
-                  : static_cast<std::uint64_t>(std::ceil(o.time / sim->dt() * (1.0 - 1e-12)));
+  const double end_time_steps = std::ceil(o.time / sim->dt() * (1.0 - 1e-12));
+  if (!o.has_steps && !(end_time_steps < 1e18)) {
+    std::fprintf(stderr, "sand-run: --time %g is too many steps of dt = %g s\n", o.time, sim->dt());
+    return kExitUsage;
+  }
+  const std::uint64_t end = o.has_steps ? o.steps : static_cast<std::uint64_t>(end_time_steps);
   const std::uint64_t n = end > sim->steps() ? end - sim->steps() : 0;
   Driver d(o, false);
   d.run_for(n);
