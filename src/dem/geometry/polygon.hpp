@@ -8,6 +8,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,13 @@ inline void sin_cos(double a, double& s, double& c) {
   for (int i = 6; i >= 0; --i) pc = kC[i] + z * pc;
   const double sr = r + r * z * ps;
   const double cr = 1.0 + z * pc;
-  const long long q = static_cast<long long>(k) & 3;
+  // k mod 4 in doubles: the same as (long long)k & 3 for any representable k, and no undefined
+  // conversion for an angle too large to reduce (a crafted checkpoint): that gives NaN.
+  if (!(std::abs(k) < 0x1p52)) {
+    s = c = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  const long long q = static_cast<long long>(k - 4.0 * std::floor(k * 0.25));
   switch (q) {
     case 0:
       s = sr, c = cr;
