@@ -30,10 +30,10 @@ Box WallPiece::bounds() const {
 
 namespace {
 
-// All walls together are cut into at most this many pieces: a wall far longer than the blocks
-// are small (a typo in a script, a crafted checkpoint) is an error naming it, not gigabytes of
-// pieces (or an overflowing piece count).
-constexpr double kMaxWallPieces = 20'000'000;
+// All walls together are cut into at most this many pieces (about 300 MB of them; a 5 km wall
+// with 1 mm discs): a wall far longer than the blocks are small (a typo in a script, a crafted
+// checkpoint) is an error naming it, not gigabytes of pieces (or an overflowing piece count).
+constexpr double kMaxWallPieces = 2'000'000;
 
 // The pieces `length` (m) needs, checked against what is left of the budget.
 int piece_count(const WallPieces& wp, double length, double max_piece, int wall, const char* key) {
