@@ -65,6 +65,7 @@ class Driver {
     sim_time_ += sim.dt();
     particle_steps_ += static_cast<double>(sim.blocks().size());
     if (out_) out_->after_step(sim);
+    if (o_.checkpoint_every > 0 && sim.steps() % o_.checkpoint_every == 0) checkpoint(sim);
     progress_.update(fraction(), steps_, sim_time_);
     return true;
   }
@@ -106,7 +107,8 @@ class Driver {
     progress_.clear();
     std::fprintf(stderr, "%s\n", msg.c_str());
     if (!sim) return kExitUnstable;
-    const fs::path beside = fs::path(o_.scene).parent_path() / "last-good.sandck";
+    const fs::path beside =
+        fs::path(o_.scene.empty() ? o_.restart : o_.scene).parent_path() / "last-good.sandck";
     for (const fs::path& path : {fs::path(o_.out) / "last-good.sandck", beside}) {
       try {
         std::error_code ec;
@@ -152,6 +154,14 @@ class Driver {
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sand-run: probes: %s\n", e.what());
     }
+  }
+
+  // --checkpoint-every: OUT/checkpoint.sandck, atomically (the previous one stays whole until
+  // the new one is complete and renamed over it).
+  void checkpoint(const dem::Simulation& sim) {
+    const fs::path path = fs::path(o_.out) / "checkpoint.sandck";
+    fs::create_directories(fs::path(o_.out));
+    sim.write_checkpoint(path.string());
   }
 
   void clear_progress() { progress_.clear(); }
@@ -216,6 +226,43 @@ int run_returned(const CliOptions& o, const lua::ScriptResult& res, Driver& d) {
   return kExitOk;
 }
 
+// --restart FILE: the checkpoint's simulation, run by sand-run up to step N (--steps N) or to
+// the step an uninterrupted run for --time T would end at, so a restarted run ends where the
+// original would have, bit-identically.
+int run_restart(const CliOptions& o) {
+  if (!o.has_steps && !o.has_time) {
+    std::fprintf(stderr,
+                 "sand-run: --restart needs --steps N or --time T (where the whole run ends)\n");
+    return kExitUsage;
+  }
+  std::shared_ptr<dem::Simulation> sim;
+  try {
+    dem::SimulationOptions so;
+    so.threads = o.threads;
+    sim = std::make_shared<dem::Simulation>(dem::Simulation::read_checkpoint(o.restart, so));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitScript;
+  }
+  const double end_time_steps = std::ceil(o.time / sim->dt() * (1.0 - 1e-12));
+  if (!o.has_steps && !(end_time_steps < 1e18)) {
+    std::fprintf(stderr, "sand-run: --time %g is too many steps of dt = %g s\n", o.time, sim->dt());
+    return kExitUsage;
+  }
+  const std::uint64_t end = o.has_steps ? o.steps : static_cast<std::uint64_t>(end_time_steps);
+  const std::uint64_t n = end > sim->steps() ? end - sim->steps() : 0;
+  Driver d(o, false);
+  d.run_for(n);
+  d.attach(*sim);
+  try {
+    sim->run(n, [&]() { return d.after_step(*sim); });
+  } catch (const dem::UnstableError& e) {
+    return d.unstable(e.what(), sim);
+  }
+  d.finish(sim.get());
+  return kExitOk;
+}
+
 int run_script(const CliOptions& o) {
   Driver d(o, true);
   lua::ScriptOptions so;
@@ -257,7 +304,7 @@ int run_script(const CliOptions& o) {
 int run(const CliOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   try {
-    return run_script(o);
+    return o.restart.empty() ? run_script(o) : run_restart(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sand-run: %s\n", e.what());
     return kExitScript;

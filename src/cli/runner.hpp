@@ -22,6 +22,8 @@ struct CliOptions {
   int threads = 0;          // --threads (0: OpenMP's default)
   bool quiet = false;       // --quiet
   bool plots = false;       // --plots: PNG plots of the probes into --out
+  std::uint64_t checkpoint_every = 0;  // --checkpoint-every: steps between checkpoints (0: none)
+  std::string restart;                 // --restart: the checkpoint to continue
 };
 
 int run(const CliOptions& o);

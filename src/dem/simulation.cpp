@@ -185,15 +185,21 @@ void Simulation::build(State* restored) {
       w.s.wall_contacts.mr.assign(w.s.wall_contacts.size(), 0.0);
   }
   w.walls = compile_walls(sc.walls, 2.0 * w.r_max + w.margin, w.r_min);
-  if (std::any_of(sc.walls.begin(), sc.walls.end(),
-                  [](const WallSpec& ws) { return ws.velocity.x != 0.0 || ws.velocity.y != 0.0; }))
-    w.base_walls = w.walls;  // moving walls are placed at base + offset (effects/wall_motion.cpp)
+  bool moving = false, timed = false;
+  for (const WallSpec& ws : sc.walls) {
+    moving |= ws.velocity.x != 0.0 || ws.velocity.y != 0.0;
+    timed |= std::isfinite(ws.remove_at);
+  }
+  WallPieces rest_walls;  // moving walls are placed from the walls as compiled
+  if (moving) rest_walls = w.walls;
   if (!restored) {
     w.s.wall_offset.assign(sc.walls.size(), Vec2{});
     w.s.wall_alive.assign(sc.walls.size(), 1);
   } else {
     for (std::size_t id = 0; id < sc.walls.size(); ++id) {
-      translate_wall(w.walls, static_cast<int>(id), w.s.wall_offset[id]);
+      const Vec2 off = w.s.wall_offset[id];
+      if (moving) place_wall(w.walls, rest_walls, static_cast<int>(id), off);
+      else if (off.x != 0.0 || off.y != 0.0) translate_wall(w.walls, static_cast<int>(id), off);
     }
   }
   for (std::size_t id = 0; id < sc.walls.size(); ++id) w.walls.wall_alive[id] = w.s.wall_alive[id];
@@ -205,6 +211,13 @@ void Simulation::build(State* restored) {
       if (C.group[k] < 0 || C.group[k] >= ng || C.lo[k] < 0 || C.hi[k] < C.lo[k] || C.hi[k] >= np ||
           (C.feature[k] >= kCornerFeature && C.feature[k] - kCornerFeature >= nc))
         throw SceneError("checkpoint: a polygon-wall contact does not match the walls", "checkpoint");
+    const WallContacts& D = w.s.wall_contacts;  // disc-wall contacts: sorted by (block, group)
+    const auto nb = static_cast<std::int32_t>(w.s.blocks.size());
+    for (std::size_t k = 0; k < D.size(); ++k)
+      if (D.block[k] < 0 || D.block[k] >= nb || D.group[k] < 0 || D.group[k] >= ng || D.piece[k] < -1 ||
+          D.piece[k] >= np ||
+          (k > 0 && (D.block[k - 1] > D.block[k] || (D.block[k - 1] == D.block[k] && D.group[k - 1] >= D.group[k]))))
+        throw SceneError("checkpoint: a wall contact does not match the walls or the blocks", "checkpoint");
   }
   w.search = make_search(sc.settings.search);
   run_search(w);
@@ -231,12 +244,7 @@ void Simulation::build(State* restored) {
   // The pipeline: only the stages this scene calls for.
   stages_.clear();
   stages_.push_back(std::make_unique<DriftStage>());
-  bool moving = false, timed = false;
-  for (const WallSpec& ws : sc.walls) {
-    moving |= ws.velocity.x != 0.0 || ws.velocity.y != 0.0;
-    timed |= std::isfinite(ws.remove_at);
-  }
-  if (moving) stages_.push_back(std::make_unique<MovingWalls>());
+  if (moving) stages_.push_back(std::make_unique<MovingWalls>(std::move(rest_walls)));
   if (timed) stages_.push_back(std::make_unique<TimedWalls>());
   stages_.push_back(std::make_unique<SearchStage>());
   stages_.push_back(std::make_unique<ContactStage>(w));

@@ -24,8 +24,7 @@ void MovingWalls::run(World& w) {
     if (v.x == 0.0 && v.y == 0.0) continue;
     const Vec2 d = v * w.dt;
     w.s.wall_offset[id] += d;
-    // x0 + offset (not a running sum of moves), exactly as a restart rebuilds it.
-    place_wall(w.walls, w.base_walls, static_cast<int>(id), w.s.wall_offset[id]);
+    place_wall(w.walls, rest_, static_cast<int>(id), w.s.wall_offset[id]);
     vmax = std::max(vmax, norm(v));
   }
   w.travel += vmax * w.dt;

@@ -7,6 +7,8 @@
 #include <system_error>
 #include <tuple>
 
+#include <unistd.h>
+
 #include "io/binary_io.hpp"
 #include "model/effects_check.hpp"
 #include "simulation.hpp"
@@ -252,6 +254,10 @@ void get_state(Reader& in, State& s, const Scene& sc, unsigned version) {
     if (s.blocks.material[k] >= sc.materials.size()) throw FormatError("block material out of range");
     if (!(s.blocks.radius[k] > 0.0) || !(s.blocks.inv_mass[k] > 0.0) || !(s.blocks.inv_inertia[k] > 0.0))
       throw FormatError("block with a non-positive radius or mass");
+    const BlockArrays& B = s.blocks;
+    for (const double v : {B.x[k], B.y[k], B.vx[k], B.vy[k], B.angle[k], B.spin[k], B.radius[k], B.inv_mass[k],
+                           B.inv_inertia[k]})
+      if (!std::isfinite(v)) throw FormatError("block " + std::to_string(k) + " has a non-finite state");
   }
   if (version >= 2) get_polygons(in, s);  // shapes, block kinds, polygon contact lists
   else check_block_kinds(s);              // version 1: discs only (no shapes)
@@ -300,7 +306,9 @@ void write_file_atomic(const std::string& path, const std::vector<char>& bytes) 
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw std::runtime_error("cannot write " + tmp);
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
+    // Flushed to the disk before the rename, so a power cut cannot leave a renamed but empty file.
+    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0 &&
+                    ::fsync(::fileno(f)) == 0;
     std::fclose(f);
     if (!ok) throw std::runtime_error("cannot write " + tmp);
   }
@@ -328,15 +336,23 @@ void Simulation::write_checkpoint(const std::string& path, const State& s) const
 }
 
 Simulation Simulation::read_checkpoint(const std::string& path, SimulationOptions opt) {
-  const std::vector<char> bytes = io::read_file(path);
+  return read_checkpoint_bytes(io::read_file(path), path, opt);
+}
+
+Simulation Simulation::read_checkpoint_bytes(const std::vector<char>& bytes, const std::string& name,
+                                             SimulationOptions opt) {
   Scene sc;
   State s;
   try {
     io::decode_checkpoint(bytes, sc, s);
   } catch (const io::FormatError& e) {
-    throw io::FormatError(path + ": " + e.what());
+    throw io::FormatError(name + ": " + e.what());
   }
-  return Simulation(std::move(sc), &s, opt);
+  try {
+    return Simulation(std::move(sc), &s, opt);
+  } catch (const SceneError& e) {  // the state does not fit the scene it carries
+    throw io::FormatError(name + ": invalid checkpoint: " + e.what());
+  }
 }
 
 }  // namespace dem

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "geometry/closest_point.hpp"
 #include "geometry/spline.hpp"
@@ -61,10 +62,29 @@ void set_curve_bounds(WallPiece& p, const CubicSpline2D& sp) {
   p.pad = dev + safety;
 }
 
+// All walls together are cut into at most this many pieces (about 300 MB of them; a 5 km wall
+// with 1 mm discs): a wall far longer than the blocks are small (a typo in a script, a crafted
+// checkpoint) is an error naming it, not gigabytes of pieces (or an overflowing piece count).
+constexpr double kMaxWallPieces = 2'000'000;
+
+// The pieces `length` (m) needs, checked against what is left of the budget.
+int piece_count(const WallPieces& wp, double length, double max_piece, int wall, const char* key) {
+  const double n = std::max(1.0, std::ceil(length / max_piece));
+  if (!(n <= kMaxWallPieces - static_cast<double>(wp.pieces.size()))) {
+    char msg[300];
+    std::snprintf(msg, sizeof msg,
+                  "wall %d would be cut into more than %.0f pieces in all: it is %.4g m long and a "
+                  "piece is at most %.4g m (the largest block's diameter plus the search margin)",
+                  wall, kMaxWallPieces, length, max_piece);
+    throw SceneError(msg, key);
+  }
+  return static_cast<int>(n);
+}
+
 // Appends the line a->b cut into pieces no longer than max_piece.
 void add_segment_pieces(WallPieces& wp, Vec2 a, Vec2 b, int wall, double max_piece) {
   const double len = norm(b - a);
-  const int n = std::max(1, static_cast<int>(std::ceil(len / max_piece)));
+  const int n = piece_count(wp, len, max_piece, wall, "points");
   for (int k = 0; k < n; ++k) {
     WallPiece p;
     p.kind = PieceKind::Segment;
@@ -216,8 +236,8 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
         if (sweep <= 0.0) sweep = 2 * kPi;  // from == to (mod 360): a full circle
         if (std::abs(s.to_deg - s.from_deg) >= 360.0) sweep = 2 * kPi;
         const double arc_len = sweep * s.radius;
-        const int n = std::max({1, static_cast<int>(std::ceil(arc_len / max_piece)),
-                                static_cast<int>(std::ceil(sweep / (0.5 * kPi)))});
+        const int n = std::max(piece_count(wp, arc_len, max_piece, wid, "radius"),
+                               static_cast<int>(std::ceil(sweep / (0.5 * kPi))));
         const int group = static_cast<int>(wp.groups.size());
         for (int k = 0; k < n; ++k) {
           WallPiece p;
@@ -275,19 +295,22 @@ void translate_wall(WallPieces& wp, int w, Vec2 d) {
     if (c.wall == w) c.p += d;
 }
 
-void place_wall(WallPieces& wp, const WallPieces& base, int w, Vec2 offset) {
+void place_wall(WallPieces& wp, const WallPieces& rest, int w, Vec2 offset) {
   for (std::size_t k = 0; k < wp.pieces.size(); ++k) {
     WallPiece& p = wp.pieces[k];
     if (p.wall != w) continue;
-    const WallPiece& q = base.pieces[k];
-    p.a = q.a + offset, p.b = q.b + offset, p.la = q.la + offset, p.lb = q.lb + offset;
-    p.center = q.center + offset;
-    p.shift = q.shift + offset;
+    const WallPiece& r = rest.pieces[k];
+    p.a = r.a + offset;
+    p.b = r.b + offset;
+    p.la = r.la + offset;
+    p.lb = r.lb + offset;
+    p.center = r.center + offset;
+    p.shift = r.shift + offset;
   }
-  for (std::size_t k = 0; k < wp.wall_lines[w].size(); ++k)
-    wp.wall_lines[w][k] = base.wall_lines[w][k] + offset;
+  std::vector<Vec2>& lines = wp.wall_lines[w];
+  for (std::size_t k = 0; k < lines.size(); ++k) lines[k] = rest.wall_lines[w][k] + offset;
   for (std::size_t k = 0; k < wp.corners.size(); ++k)
-    if (wp.corners[k].wall == w) wp.corners[k].p = base.corners[k].p + offset;
+    if (wp.corners[k].wall == w) wp.corners[k].p = rest.corners[k].p + offset;
 }
 
 }  // namespace dem

@@ -89,8 +89,10 @@ WallPieces compile_walls(const std::vector<WallSpec>& walls, double max_piece, d
 
 // Translates every piece of wall `w` by d.
 void translate_wall(WallPieces& wp, int w, Vec2 d);
-// Places wall `w` at `base` (the walls as compiled) + offset: the same arithmetic as compiling
-// and then translating by the offset, so a restart from a checkpoint rebuilds it bit-identically.
-void place_wall(WallPieces& wp, const WallPieces& base, int w, Vec2 offset);
+// Puts wall `w` at `offset` from where it is in `rest` (the walls as compiled): its pieces,
+// lines and corners become rest + offset. Moving walls are placed this way each step, not
+// translated by v dt, so their geometry is a function of the offset alone and a restarted
+// run (which places them from the checkpoint's offset) continues bit-identically.
+void place_wall(WallPieces& wp, const WallPieces& rest, int w, Vec2 offset);
 
 }  // namespace dem
