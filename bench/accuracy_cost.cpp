@@ -358,7 +358,11 @@ int main(int argc, char** argv) {
       "starts rolling at 0.3 m/s from x = 0.1 m; its travel time to x = 1.5 m is compared with "
       "rolling without slip on the true curve (centre on the curve offset by r, "
       "3/4 m v^2 from energy). Deviation: largest distance from the true curve to the pieces, "
-      "measured here by sampling the curve (the engine's own figure beside it).");
+      "measured here by sampling the curve (the engine's own figure beside it). Discs touch the "
+      "curve itself (the pieces are its search primitives and the bed polygons touch; see "
+      "docs/polygon-contact.md), so for discs `max_curvature` changes the number of pieces the "
+      "search handles, not the bed they roll on: the travel time should not move with it, and "
+      "the deviation is what polygon blocks see.");
   line();
   line(
       "| max_curvature | pieces | deviation (m) | engine's figure (m) | travel time (s) | error vs "

@@ -5,9 +5,8 @@
 -- Look at: out/column_study/runout.png (mean and spread of dL/L per aspect ratio, main-mass
 -- front and 95th-percentile front, next to the two scaling laws) and runout.csv (every run).
 -- The material sets `rolling` (rolling resistance), as 2D DEM studies do: without it lone discs
--- keep rolling on the floor and the run-out is several times the experiments'. In a build
--- where rolling resistance has no physics yet, the coefficient is accepted and has no effect,
--- and the numbers are those of free-rolling discs (say which when you report them).
+-- keep rolling on the floor and the run-out is several times the experiments' (set it to 0 to
+-- see). Measured figures for both: docs/debris-flow.md.
 -- Each column holds about `discs` discs (its width L follows from the aspect ratio), so every
 -- run costs about the same; raise `discs` and `seeds` for a real study.
 

@@ -64,7 +64,7 @@ dem::Scene everything() {
   dem::Material clay;
   clay.name = "wet \"clay\"";  // not an identifier: a variable name is made up
   clay.density = 1800.0 / 7, clay.kn = 3e5, clay.kt = 1e5 / 3, clay.friction = 0.3;
-  clay.restitution = 0.2, clay.rolling = 0.05, clay.cohesion = 12.5;
+  clay.restitution = 0.2, clay.rolling = 0.05, clay.cohesion = 12.5, clay.rolling_damping = 0.3;
   s.add_material(clay);
   dem::Material end;  // a Lua keyword as a name
   end.name = "end", end.density = 1000, end.kn = 2e5;
@@ -123,6 +123,29 @@ dem::Scene everything() {
   return s;
 }
 
+// A scene with a pore fluid and every kind of probe (gravity along -y, as a fluid needs).
+dem::Scene with_fluid_and_probes() {
+  dem::Scene s = everything();
+  s.settings.gravity = {0, -9.7};
+  dem::FluidSpec f;  // the effects and probes a scene calls for are saved too
+  f.level = 0.4, f.density = 1100, f.viscosity = 2e-3, f.velocity = {0.1, 0};
+  f.drag = dem::DragLaw::Combined, f.cd = 0.9, f.linear = 10.0 / 3;
+  s.fluid = f;
+  dem::StationSpec st;
+  st.name = "x1", st.from = {1, 0}, st.to = {1, 0.5}, st.width = 0.04, st.layer = 0.02;
+  s.probes.stations.push_back(st);
+  st.name = "x2", st.from = {2, -0.5}, st.to = {2.1, 0.2}, st.width = 0, st.layer = 0;
+  s.probes.stations.push_back(st);
+  s.probes.tracked = {3, 17, 40};
+  s.probes.front = true;
+  s.probes.front_spec.origin = {-1, 0}, s.probes.front_spec.direction = {1, 0};
+  s.probes.front_spec.percentile = 0.9, s.probes.front_spec.bin = 0.05;
+  s.probes.segregation = true;
+  s.probes.segregation_spec.split = 0.015, s.probes.segregation_spec.bands = 6;
+  s.probes.every = 50;
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("numbers are written in the shortest text that reads back exactly", "[writer]") {
@@ -153,6 +176,24 @@ TEST_CASE("write -> load gives the identical scene, and write again the identica
   other = back;
   other.walls[5].boundary.end_angle_deg += 1e-9;
   CHECK(dem::scene_difference(s, other).rfind("walls[5].boundary.end_angle", 0) == 0);
+}
+
+TEST_CASE("a pore fluid and the probes are saved and read back identically", "[writer]") {
+  const dem::Scene s = with_fluid_and_probes();
+  const std::string text = write_scene_lua(s, "fluid and probes");
+  const dem::Scene back = load(text);
+  INFO(text);
+  CHECK(dem::scene_difference(s, back) == "");
+  CHECK(write_scene_lua(back, "fluid and probes") == text);
+  dem::Scene other = back;  // not blind to them either
+  other.fluid->cd = std::nextafter(other.fluid->cd, 2.0);
+  CHECK(dem::scene_difference(s, other).rfind("fluid.cd", 0) == 0);
+  other = back;
+  other.probes.stations[1].to.y += 1e-9;
+  CHECK(dem::scene_difference(s, other).rfind("probes.stations[1].to.y", 0) == 0);
+  other = back;
+  other.probes.tracked.pop_back();
+  CHECK(dem::scene_difference(s, other).rfind("probes.tracked.size", 0) == 0);
 }
 
 TEST_CASE("the examples round-trip through the writer", "[writer]") {

@@ -80,23 +80,14 @@ SplineResult spline_bed(double max_curvature) {
   w.points = kBed;
   w.max_curvature = max_curvature;
   s.add_wall(w);
-  // Place the disc on the pieces as cut (a probe disc of the same radius fixes the cut).
+  // Discs touch the curve itself (the pieces are its search primitives and the polygons' bed):
+  // the disc starts resting on the curve.
+  const double s0 = s_at_centre_x(sp, kXStart);
+  const dem::Vec2 q = sp.point(s0);
   dem::BlockSpec b;
   b.radius = kR;
   b.position = {kXStart, 1.0};
   s.add_block(b);
-  std::vector<dem::Vec2> line;
-  {
-    dem::Simulation probe(s);
-    line = probe.walls().wall_lines[0];
-  }
-  const double s0 = s_at_centre_x(sp, kXStart);
-  const dem::Vec2 foot = sp.point(s0);
-  dem::Vec2 q = line[0];
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const dem::Vec2 c = dem::closest_on_segment(foot, line[i], line[i + 1]).point;
-    if (dem::norm(c - foot) < dem::norm(q - foot)) q = c;
-  }
   const dem::Vec2 d = sp.d1(s0), t = d / dem::norm(d), n{-t.y, t.x};
   const double mass = m.density * dem::kPi * kR * kR;
   const double settle = mass * kG * n.y / m.kn;
@@ -105,9 +96,13 @@ SplineResult spline_bed(double max_curvature) {
   s.blocks[0].spin = -kV0 / kR;
   dem::Simulation sim(s, dem::SimulationOptions{1, 200});
   SplineResult out;
-  out.pieces = static_cast<int>(sim.walls().wall_lines[0].size()) - 1;
+  std::vector<dem::Vec2> lwall;  // the LWall polyline: the spline's segments, as cut
+  for (const dem::WallPiece& p : sim.walls().pieces)
+    if (p.spline >= 0 && p.t0 == 0.0) lwall.push_back(p.la);
+  if (!sim.walls().pieces.empty()) lwall.push_back(sim.walls().pieces.back().lb);
+  out.pieces = static_cast<int>(lwall.size()) - 1;
   out.engine_deviation = sim.walls().wall_deviation[0];
-  out.deviation = polyline_deviation(sp, sim.walls().wall_lines[0]);
+  out.deviation = polyline_deviation(sp, lwall);
   out.travel_exact = exact_travel(sp);
   const dem::BlockArrays& B = sim.blocks();
   const double x_begin = B.x[0];

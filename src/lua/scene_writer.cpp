@@ -81,6 +81,8 @@ class Writer {
     for (const dem::WallSpec& w : s_.walls) wall(w);
     if (!s_.blocks.empty()) o_ << "\n-- Blocks\n";
     for (const dem::BlockSpec& b : s_.blocks) block(b);
+    fluid();
+    probes();
     o_ << "\nreturn scene\n";
     return o_.str();
   }
@@ -136,6 +138,7 @@ class Writer {
          << ", restitution = " << lua_number(m.restitution);
       if (m.rolling != 0.0) o_ << ", rolling = " << lua_number(m.rolling);
       if (m.cohesion != 0.0) o_ << ", cohesion = " << lua_number(m.cohesion);
+      if (m.rolling_damping != 0.0) o_ << ", rolling_damping = " << lua_number(m.rolling_damping);
       o_ << " }\n";
     }
   }
@@ -172,6 +175,49 @@ class Writer {
     if (!(w.velocity == dem::Vec2{})) o_ << ", velocity = " << vec(w.velocity);
     if (std::isfinite(w.remove_at)) o_ << ", remove_at = " << lua_number(w.remove_at);
     o_ << " }\n";
+  }
+
+  void fluid() {
+    if (!s_.fluid) return;
+    const dem::FluidSpec& f = *s_.fluid;
+    o_ << "\n-- Pore fluid\nscene:fluid { level = " << lua_number(f.level)
+       << ", density = " << lua_number(f.density) << ", viscosity = " << lua_number(f.viscosity)
+       << ",\n    velocity = " << vec(f.velocity) << ", drag = \"" << dem::to_string(f.drag) << "\"";
+    if (f.drag != dem::DragLaw::Linear) o_ << ", cd = " << lua_number(f.cd);
+    if (f.drag != dem::DragLaw::Quadratic) o_ << ", linear = " << lua_number(f.linear);
+    o_ << " }\n";
+  }
+
+  void probes() {
+    const dem::ProbeSpecs& p = s_.probes;
+    if (!p.any()) return;
+    const std::string every = p.every > 0 ? ", every = " + std::to_string(p.every) : "";
+    o_ << "\n-- Probes\n";
+    for (const dem::StationSpec& st : p.stations) {
+      o_ << "scene:station { name = " << quoted(st.name) << ", from = " << vec(st.from)
+         << ", to = " << vec(st.to);
+      if (st.width > 0.0) o_ << ", width = " << lua_number(st.width);
+      if (st.layer > 0.0) o_ << ", layer = " << lua_number(st.layer);
+      o_ << every << " }\n";
+    }
+    if (!p.tracked.empty()) {
+      o_ << "scene:track { id = {";
+      for (std::size_t k = 0; k < p.tracked.size(); ++k) o_ << (k ? ", " : "") << p.tracked[k];
+      o_ << "}" << every << " }\n";
+    }
+    if (p.front) {
+      const dem::FrontSpec& f = p.front_spec;
+      o_ << "scene:front { origin = " << vec(f.origin) << ", direction = " << vec(f.direction)
+         << ", percentile = " << lua_number(f.percentile) << ", gap = " << lua_number(f.gap);
+      if (f.bin > 0.0) o_ << ", bin = " << lua_number(f.bin);
+      o_ << every << " }\n";
+    }
+    if (p.segregation) {
+      const dem::SegregationSpec& g = p.segregation_spec;
+      o_ << "scene:segregation { bands = " << g.bands;
+      if (g.split > 0.0) o_ << ", split = " << lua_number(g.split);
+      o_ << every << " }\n";
+    }
   }
 
   void block(const dem::BlockSpec& b) {

@@ -68,7 +68,48 @@ std::string scene_difference(const Scene& a, const Scene& b) {
     c.d(w + "restitution", m.restitution, n.restitution);
     c.d(w + "rolling", m.rolling, n.rolling);
     c.d(w + "cohesion", m.cohesion, n.cohesion);
+    c.d(w + "rolling_damping", m.rolling_damping, n.rolling_damping);
   }
+  c.i("fluid", a.fluid.has_value(), b.fluid.has_value());
+  if (a.fluid && b.fluid) {
+    const FluidSpec &f = *a.fluid, &g = *b.fluid;
+    c.d("fluid.level", f.level, g.level);
+    c.d("fluid.density", f.density, g.density);
+    c.d("fluid.viscosity", f.viscosity, g.viscosity);
+    c.v("fluid.velocity", f.velocity, g.velocity);
+    c.i("fluid.drag", static_cast<int>(f.drag), static_cast<int>(g.drag));
+    c.d("fluid.cd", f.cd, g.cd);
+    c.d("fluid.linear", f.linear, g.linear);
+  }
+  const ProbeSpecs &pa = a.probes, &pb = b.probes;
+  c.i("probes.stations.size", static_cast<long long>(pa.stations.size()),
+      static_cast<long long>(pb.stations.size()));
+  for (std::size_t k = 0; k < pa.stations.size() && k < pb.stations.size(); ++k) {
+    const std::string w = "probes.stations[" + std::to_string(k) + "].";
+    c.s(w + "name", pa.stations[k].name, pb.stations[k].name);
+    c.v(w + "from", pa.stations[k].from, pb.stations[k].from);
+    c.v(w + "to", pa.stations[k].to, pb.stations[k].to);
+    c.d(w + "width", pa.stations[k].width, pb.stations[k].width);
+    c.d(w + "layer", pa.stations[k].layer, pb.stations[k].layer);
+  }
+  c.i("probes.tracked.size", static_cast<long long>(pa.tracked.size()),
+      static_cast<long long>(pb.tracked.size()));
+  for (std::size_t k = 0; k < pa.tracked.size() && k < pb.tracked.size(); ++k)
+    c.i("probes.tracked[" + std::to_string(k) + "]", pa.tracked[k], pb.tracked[k]);
+  c.i("probes.front", pa.front, pb.front);
+  if (pa.front && pb.front) {
+    c.v("probes.front.origin", pa.front_spec.origin, pb.front_spec.origin);
+    c.v("probes.front.direction", pa.front_spec.direction, pb.front_spec.direction);
+    c.d("probes.front.percentile", pa.front_spec.percentile, pb.front_spec.percentile);
+    c.d("probes.front.bin", pa.front_spec.bin, pb.front_spec.bin);
+    c.d("probes.front.gap", pa.front_spec.gap, pb.front_spec.gap);
+  }
+  c.i("probes.segregation", pa.segregation, pb.segregation);
+  if (pa.segregation && pb.segregation) {
+    c.d("probes.segregation.split", pa.segregation_spec.split, pb.segregation_spec.split);
+    c.i("probes.segregation.bands", pa.segregation_spec.bands, pb.segregation_spec.bands);
+  }
+  c.i("probes.every", pa.every, pb.every);
 
   c.i("blocks.size", static_cast<long long>(a.blocks.size()),
       static_cast<long long>(b.blocks.size()));

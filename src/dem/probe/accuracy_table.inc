@@ -11,17 +11,17 @@ constexpr StepRow kStepStudy[] = {
 };
 // max_curvature, deviation / bed length, travel-time error.
 constexpr CurvatureRow kCurvatureStudy[] = {
-    {0.01, 1.066e-04, 8.780e-04},
-    {0.02, 2.989e-04, 9.627e-04},
-    {0.05, 1.145e-03, 2.925e-03},
-    {0.1, 3.109e-03, 8.192e-03},
-    {0.25, 1.384e-02, 3.289e-02},
-    {0.5, 4.499e-02, 7.189e-02},
-    {1, 1.235e-01, 2.350e-01},
+    {0.01, 1.066e-04, 2.560e-04},
+    {0.02, 2.989e-04, 2.560e-04},
+    {0.05, 1.145e-03, 2.560e-04},
+    {0.1, 3.109e-03, 2.560e-04},
+    {0.25, 1.384e-02, 2.560e-04},
+    {0.5, 4.499e-02, 2.560e-04},
+    {1, 1.235e-01, 2.560e-04},
 };
 // search method, step time relative to nbs (795 discs).
 constexpr SearchRow kSearchStudy[] = {
     {SearchMethod::Nbs, 1.000},
-    {SearchMethod::Grid, 0.959},
-    {SearchMethod::AllPairs, 3.218},
+    {SearchMethod::Grid, 0.954},
+    {SearchMethod::AllPairs, 2.608},
 };
