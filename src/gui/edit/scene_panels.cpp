@@ -187,6 +187,10 @@ void SettingsPanel::refresh() {
   if (cohesion) fx << tr("cohesion");
   if (moving) fx << tr("moving walls");
   if (timed) fx << tr("timed wall removal");
+  if (sc.fluid && sc.fluid->density > 0)
+    fx << tr("pore fluid (%1 drag, level %2 m)")
+              .arg(QString::fromUtf8(dem::to_string(sc.fluid->drag)), exact(sc.fluid->level));
+  if (sc.probes.any()) fx << tr("probes");
   effects_->setText(tr("Effects (from the scene's content): %1")
                         .arg(fx.isEmpty() ? tr("none") : fx.join(QStringLiteral(", "))));
   updating_ = false;
