@@ -137,16 +137,21 @@ class Driver {
   void write_probes(const dem::Simulation& sim) {
     try {
       const std::vector<std::string> csv = dem::io::write_probe_csvs(sim, o_.out);
-      if (!o_.quiet && !csv.empty()) std::printf("probes: %zu CSV files in %s/\n", csv.size(), o_.out.c_str());
+      if (!o_.quiet && !csv.empty())
+        std::printf("probes: %zu CSV files in %s/\n", csv.size(), o_.out.c_str());
       if (!o_.plots) return;
       if (!plots_available()) {
-        std::fprintf(stderr, "--plots: this sand-run was built without Qt, so it draws no plots (the CSV files "
-                             "are written)\n");
+        std::fprintf(
+            stderr,
+            "--plots: this sand-run was built without Qt, so it draws no plots (the CSV files "
+            "are written)\n");
         return;
       }
       if (!sim.probes()) {
-        std::fprintf(stderr, "--plots: the scene declares no probes (scene:station, scene:track, scene:front, "
-                             "scene:segregation), so there is nothing to plot\n");
+        std::fprintf(
+            stderr,
+            "--plots: the scene declares no probes (scene:station, scene:track, scene:front, "
+            "scene:segregation), so there is nothing to plot\n");
         return;
       }
       const std::vector<std::string> png = write_probe_plots(sim, o_.out);
@@ -187,6 +192,31 @@ class Driver {
 };
 
 // A returned scene or simulation: sand-run runs it for --steps, --time or the scene's duration.
+// The step an uninterrupted run for `time` ends at: ceil(time / dt) (less a rounding guard).
+// False (with a message) when that is more steps than a run can count.
+bool steps_for_time(double time, double dt, std::uint64_t& steps) {
+  const double n = std::ceil(time / dt * (1.0 - 1e-12));
+  if (!(n < 1e18)) {
+    std::fprintf(stderr, "sand-run: --time %g is too many steps of dt = %g s\n", time, dt);
+    return false;
+  }
+  steps = static_cast<std::uint64_t>(n);
+  return true;
+}
+
+// Runs n steps of sim under the driver (progress, frames, checkpoints) and finishes the output.
+int drive(Driver& d, const std::shared_ptr<dem::Simulation>& sim, std::uint64_t n) {
+  d.run_for(n);
+  d.attach(*sim);
+  try {
+    sim->run(n, [&]() { return d.after_step(*sim); });
+  } catch (const dem::UnstableError& e) {
+    return d.unstable(e.what(), sim);
+  }
+  d.finish(sim.get());
+  return kExitOk;
+}
+
 int run_returned(const CliOptions& o, const lua::ScriptResult& res, Driver& d) {
   double time = o.time;
   bool by_time = o.has_time;
@@ -213,17 +243,9 @@ int run_returned(const CliOptions& o, const lua::ScriptResult& res, Driver& d) {
       return kExitScript;
     }
   }
-  const std::uint64_t n =
-      by_time ? static_cast<std::uint64_t>(std::ceil(time / sim->dt() * (1.0 - 1e-12))) : o.steps;
-  d.run_for(n);
-  d.attach(*sim);
-  try {
-    sim->run(n, [&]() { return d.after_step(*sim); });
-  } catch (const dem::UnstableError& e) {
-    return d.unstable(e.what(), sim);
-  }
-  d.finish(sim.get());
-  return kExitOk;
+  std::uint64_t n = o.steps;
+  if (by_time && !steps_for_time(time, sim->dt(), n)) return kExitUsage;
+  return drive(d, sim, n);
 }
 
 // --restart FILE: the checkpoint's simulation, run by sand-run up to step N (--steps N) or to
@@ -244,23 +266,10 @@ int run_restart(const CliOptions& o) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitScript;
   }
-  const double end_time_steps = std::ceil(o.time / sim->dt() * (1.0 - 1e-12));
-  if (!o.has_steps && !(end_time_steps < 1e18)) {
-    std::fprintf(stderr, "sand-run: --time %g is too many steps of dt = %g s\n", o.time, sim->dt());
-    return kExitUsage;
-  }
-  const std::uint64_t end = o.has_steps ? o.steps : static_cast<std::uint64_t>(end_time_steps);
-  const std::uint64_t n = end > sim->steps() ? end - sim->steps() : 0;
+  std::uint64_t end = o.steps;
+  if (!o.has_steps && !steps_for_time(o.time, sim->dt(), end)) return kExitUsage;
   Driver d(o, false);
-  d.run_for(n);
-  d.attach(*sim);
-  try {
-    sim->run(n, [&]() { return d.after_step(*sim); });
-  } catch (const dem::UnstableError& e) {
-    return d.unstable(e.what(), sim);
-  }
-  d.finish(sim.get());
-  return kExitOk;
+  return drive(d, sim, end > sim->steps() ? end - sim->steps() : 0);
 }
 
 int run_script(const CliOptions& o) {

@@ -14,8 +14,8 @@
 #include "contact/cohesion.hpp"
 #include "contact/contact_lists.hpp"
 #include "contact/linear_cundall.hpp"
-#include "contact/rolling.hpp"
 #include "contact/pair_params.hpp"
+#include "contact/rolling.hpp"
 #include "model/blocks.hpp"
 
 namespace dem {
@@ -57,23 +57,18 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
     }
     const double delta = rsum - d;
     const double li = a.radius - 0.5 * delta, lj = b.radius - 0.5 * delta;  // centre to contact
-    const double vn = dvx * nx + dvy * ny;  // > 0: separating
+    const double vn = dvx * nx + dvy * ny;                                  // > 0: separating
     const double vt = dvx * -ny + dvy * nx - (a.spin * li + b.spin * lj);
     LinearCundallOut f;
     bool touching;
-    if constexpr (kCohesion) {
-      if (P.active[p] && pp.cohesion > 0.0) {  // bonded: may pull, up to the strength
-        const CohesiveOut c =
-            cohesive_law<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
-        f.fn = c.fn, f.ft = c.ft, touching = c.bonded;
-        diss += cohesive_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt,
-                                     c.bonded, kFriction);
-      } else {
-        f = linear_cundall<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
-        touching = f.fn > 0.0 || delta > 0.0;
-        if (!touching) f.fn = 0.0, f.ft = 0.0;
-        diss += contact_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt, kFriction);
-      }
+    bool bonded = false;  // a cohesive bond may pull, up to its strength (cohesion.hpp)
+    if constexpr (kCohesion) bonded = P.active[p] && pp.cohesion > 0.0;
+    if (bonded) {
+      const CohesiveOut c =
+          cohesive_law<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
+      f.fn = c.fn, f.ft = c.ft, touching = c.bonded;
+      diss += cohesive_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt, c.bonded,
+                                   kFriction);
     } else {
       f = linear_cundall<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
       touching = f.fn > 0.0 || delta > 0.0;
@@ -110,8 +105,7 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
     }
     ++contacts;
     if constexpr (kRolling)
-      P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft + mi,
-                    -lj * f.ft - mi};
+      P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft + mi, -lj * f.ft - mi};
     else
       P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft, -lj * f.ft};
   }

@@ -76,23 +76,18 @@ void disc_wall_range(const BlockArrays& B, WallContacts& C, const WallPieces& W,
     const double vt = dv.x * -n.y + dv.y * n.x - B.spin[b] * d;
     LinearCundallOut f;
     bool touching;
-    if constexpr (kCohesion) {
-      if (C.active[k] && pp.cohesion > 0.0) {  // bonded (cohesion.hpp)
-        const CohesiveOut c =
-            cohesive_law<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
-        f.fn = c.fn, f.ft = c.ft, touching = c.bonded;
-        diss += cohesive_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt,
-                                     c.bonded, kFriction);
-      } else {
-        f = linear_cundall<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
-        touching = f.fn > 0.0 || delta > 0.0;
-        if (!touching) f.fn = 0.0, f.ft = 0.0;
-        diss += contact_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt, kFriction);
-      }
+    bool bonded = false;  // a cohesive bond may pull, up to its strength (cohesion.hpp)
+    if constexpr (kCohesion) bonded = C.active[k] && pp.cohesion > 0.0;
+    if (bonded) {
+      const CohesiveOut c =
+          cohesive_law<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
+      f.fn = c.fn, f.ft = c.ft, touching = c.bonded;
+      diss += cohesive_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt, c.bonded,
+                                   kFriction);
     } else {
       f = linear_cundall<kDashpot, kFriction>(pp, C.cn[k], delta, vn, vt, C.ft[k], dt);
       touching = f.fn > 0.0 || delta > 0.0;
-      if (!touching) f.fn = 0.0, f.ft = 0.0;
+      if (!touching) f.fn = 0.0, f.ft = 0.0;  // separated: the tangential spring is released
       diss += contact_dissipation(pp, C.fn[k], f.fn, C.ft[k], f.ft, delta, vn, vt, dt, kFriction);
     }
     [[maybe_unused]] double mr = 0.0;  // rolling moment on the block (rolling.hpp; R* = r)
@@ -118,8 +113,10 @@ void disc_wall_range(const BlockArrays& B, WallContacts& C, const WallPieces& W,
     C.piece[k] = piece;
     C.fx[k] = f.fn * n.x - f.ft * n.y;
     C.fy[k] = f.fn * n.y + f.ft * n.x;
-    if constexpr (kRolling) C.tq[k] = -d * f.ft + mr;
-    else C.tq[k] = -d * f.ft;
+    if constexpr (kRolling)
+      C.tq[k] = -d * f.ft + mr;
+    else
+      C.tq[k] = -d * f.ft;
     C.px[k] = q.x, C.py[k] = q.y;
   }
   e.dissipated += diss;
