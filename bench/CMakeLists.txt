@@ -13,3 +13,7 @@ add_executable(bench_effects bench_effects.cpp)
 target_link_libraries(bench_effects PRIVATE sand_dem)
 add_executable(bench_soak bench_soak.cpp)
 target_link_libraries(bench_soak PRIVATE sand_dem)
+# SAND and LAMMPS side by side on the same pile (bench/peers; runs lmp if installed).
+add_executable(bench_peers peers/bench_peers.cpp)
+target_include_directories(bench_peers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_peers PRIVATE sand_dem)

@@ -1,0 +1,226 @@
+// bench_peers: SAND and LAMMPS side by side on the identical settled pile (issue #8).
+// Usage: bench_peers [N=40000] [steps=10000] [--dir DIR] [--skins S1,S2,...] [--sweep-steps K]
+//                    [--threads T] [--no-lammps]
+// Writes the pile as a LAMMPS data file and input script (same positions, radii, masses,
+// stiffnesses, damping, friction, dt, gravity and box walls; `dimension 2`, `fix nve/sphere
+// disc`, `fix enforce2d`, `pair_style gran/hooke/history`), runs `lmp` if it is on the PATH
+// (first a short run per neighbour skin, then the full run at the fastest skin), then SAND on
+// the same scene, and prints both throughputs, the ratio, and the final translational kinetic
+// energies and contact counts of both (the same physics: both near the same values).
+//
+// What cannot be made identical (said in docs/performance.md): LAMMPS's dashpot is per unit of
+// effective mass (gamma_n m_eff v_n), SAND's is 2 zeta sqrt(kn m_eff) v_n; gamma_n is set from
+// the mean disc, so pairs of other sizes are damped within +-20 % of SAND's. LAMMPS's tangential
+// velocity uses the full radii, SAND's the contact point (radius - overlap / 2). Pair forces never
+// pull in either (LAMMPS: limit_damping); LAMMPS 2021's fix wall/gran has no such keyword, so its
+// wall dashpot may pull a separating disc slightly (a few discs of the pile touch the walls).
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../pile.hpp"
+#include "contact/restitution.hpp"
+#include "world.hpp"
+
+namespace {
+
+struct Result {
+  double seconds = 0.0;
+  double kinetic = 0.0;  // J, translational
+  long contacts = 0;     // disc-disc pairs with d <= r_i + r_j
+  bool ok = false;
+};
+
+// The scene's parameters, as the LAMMPS script needs them.
+struct Params {
+  double kn, kt, friction, gamma_pair, gamma_wall, dt, width, height;
+};
+
+Params params_of(const dem::Scene& s) {
+  const dem::Material& m = s.materials[0];
+  const double zeta = dem::zeta_for_restitution(m.restitution);
+  const double r_mean = 1.0e-3;  // the mean of radii uniform in [0.8, 1.2] mm
+  const double m_mean = m.density * dem::kPi * r_mean * r_mean * s.settings.thickness;
+  Params p;
+  p.kn = m.kn, p.kt = m.kt, p.friction = m.friction, p.dt = s.settings.dt;
+  // SAND: c = 2 zeta sqrt(kn m_eff); LAMMPS: c = gamma m_eff, so gamma = 2 zeta sqrt(kn / m_eff).
+  p.gamma_pair = 2.0 * zeta * std::sqrt(m.kn / (0.5 * m_mean));
+  p.gamma_wall = 2.0 * zeta * std::sqrt(m.kn / m_mean);
+  const dem::WallSpec& box = s.walls[0];
+  p.width = box.points[2].x, p.height = box.points[0].y;
+  return p;
+}
+
+void write_lammps(const dem::Scene& s, const Params& p, const std::string& dir) {
+  std::ofstream d(dir + "/pile.data");
+  d.precision(17);
+  d << "LAMMPS data file: SAND benchmark pile (bench/peers)\n\n" << s.blocks.size() << " atoms\n1 atom types\n\n";
+  d << "0 " << p.width << " xlo xhi\n0 " << 2.0 * p.height << " ylo yhi\n-0.0005 0.0005 zlo zhi\n\n";
+  d << "Atoms # sphere\n\n";
+  // LAMMPS's read_data takes a density and makes the mass 4/3 pi r^3 density (also in 2d): the
+  // per-atom density that gives SAND's disc mass rho pi r^2 t.
+  const double rho = s.materials[0].density, t = s.settings.thickness;
+  for (std::size_t k = 0; k < s.blocks.size(); ++k) {
+    const dem::BlockSpec& b = s.blocks[k];
+    const double r = b.radius;
+    const double mass = rho * dem::kPi * r * r * t;
+    const double dens = mass / (4.0 / 3.0 * dem::kPi * r * r * r);
+    d << k + 1 << " 1 " << 2.0 * r << ' ' << dens << ' ' << b.position.x << ' ' << b.position.y << " 0\n";
+  }
+  std::ofstream in(dir + "/in.pile");
+  in.precision(17);
+  in << "# SAND benchmark pile (bench/peers/bench_peers.cpp writes this): run with\n"
+        "#   lmp -in in.pile -var skin 2e-4 -var steps 10000\n"
+        "units si\ndimension 2\natom_style sphere\nboundary f f p\ncomm_modify vel yes\n"
+        "read_data pile.data\n";
+  in << "pair_style gran/hooke/history " << p.kn << ' ' << p.kt << ' ' << p.gamma_pair << " 0.0 " << p.friction
+     << " 0 limit_damping\npair_coeff * *\n";
+  in << "neighbor ${skin} bin\nneigh_modify delay 0 every 1 check yes\n";
+  in << "timestep " << p.dt << "\n";
+  in << "fix integrate all nve/sphere disc\nfix plane all enforce2d\nfix weight all gravity 9.81 vector 0 -1 0\n";
+  in << "fix sides all wall/gran hooke/history " << p.kn << ' ' << p.kt << ' ' << p.gamma_wall << " 0.0 "
+     << p.friction << " 0 xplane 0 " << p.width << "\n";
+  in << "fix floor all wall/gran hooke/history " << p.kn << ' ' << p.kt << ' ' << p.gamma_wall << " 0.0 "
+     << p.friction << " 0 yplane 0 NULL\n";
+  in << "compute touching all contact/atom\ncompute contacts all reduce sum c_touching\n";
+  in << "thermo_style custom step ke c_contacts\nthermo ${steps}\nthermo_modify norm no\nrun ${steps}\n";
+}
+
+// Runs lmp in `dir`; reads the loop time and the last thermo line (step, ke, 2 x contacts).
+Result run_lammps(const std::string& dir, double skin, int steps) {
+  Result r;
+  char cmd[1024];
+  std::snprintf(cmd, sizeof cmd,
+                "cd '%s' && OMP_NUM_THREADS=1 lmp -in in.pile -var skin %.6g -var steps %d -log log.lammps "
+                "-screen none > lmp.out 2>&1",
+                dir.c_str(), skin, steps);
+  if (std::system(cmd) != 0) {
+    std::fprintf(stderr, "lmp failed: see %s/log.lammps and %s/lmp.out\n", dir.c_str(), dir.c_str());
+    return r;
+  }
+  std::ifstream log(dir + "/log.lammps");
+  std::string line;
+  bool thermo = false;
+  while (std::getline(log, line)) {
+    if (line.rfind("Step", 0) == 0 || line.find(" Step ") != std::string::npos) {
+      thermo = true;
+      continue;
+    }
+    if (line.rfind("Loop time of", 0) == 0) {
+      thermo = false;
+      r.ok = std::sscanf(line.c_str(), "Loop time of %lf", &r.seconds) == 1;
+      continue;
+    }
+    if (thermo) {
+      long step = 0;
+      double ke = 0.0, twice = 0.0;
+      if (std::sscanf(line.c_str(), "%ld %lf %lf", &step, &ke, &twice) == 3) r.kinetic = ke, r.contacts = std::lround(twice / 2);
+    }
+  }
+  return r;
+}
+
+Result run_sand(const dem::Scene& s, int steps, int threads) {
+  dem::SimulationOptions opt;
+  opt.threads = threads;
+  dem::Simulation sim(s, opt);
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run(steps);
+  Result r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const dem::BlockArrays& B = sim.blocks();
+  for (std::size_t k = 0; k < B.size(); ++k) r.kinetic += 0.5 * B.mass[k] * (B.vx[k] * B.vx[k] + B.vy[k] * B.vy[k]);
+  const dem::BlockPairs& P = sim.world().s.pairs;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const int i = P.i[p], j = P.j[p];
+    const double dx = B.x[j] - B.x[i], dy = B.y[j] - B.y[i], rs = B.radius[i] + B.radius[j];
+    r.contacts += dx * dx + dy * dy <= rs * rs;
+  }
+  r.ok = true;
+  return r;
+}
+
+std::vector<double> parse_list(const char* s) {
+  std::vector<double> v;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) v.push_back(std::atof(item.c_str()));
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int n = 40000, steps = 10000, sweep_steps = 1000, threads = 1;
+  std::string dir = "peers-run";
+  std::vector<double> skins = {0.8e-4, 1.6e-4, 3.2e-4, 6.4e-4};
+  bool lammps = true;
+  int positional = 0;
+  for (int a = 1; a < argc; ++a) {
+    const std::string k = argv[a];
+    auto next = [&]() -> const char* {
+      if (a + 1 >= argc) {
+        std::fprintf(stderr, "bench_peers: %s needs a value\n", k.c_str());
+        std::exit(2);
+      }
+      return argv[++a];
+    };
+    if (k == "--dir") dir = next();
+    else if (k == "--skins") skins = parse_list(next());
+    else if (k == "--sweep-steps") sweep_steps = std::atoi(next());
+    else if (k == "--threads") threads = std::atoi(next());
+    else if (k == "--no-lammps") lammps = false;
+    else if (positional == 0) n = std::atoi(argv[a]), ++positional;
+    else if (positional == 1) steps = std::atoi(argv[a]), ++positional;
+    else {
+      std::fprintf(stderr, "usage: bench_peers [N] [steps] [--dir D] [--skins a,b] [--sweep-steps K] [--threads T] [--no-lammps]\n");
+      return 2;
+    }
+  }
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  const dem::Scene scene = bench::settled_pile(n);
+  const Params p = params_of(scene);
+  std::filesystem::create_directories(dir);
+  write_lammps(scene, p, dir);
+  std::printf("pile: %d discs, dt %.4g s, kn %.3g N/m, %d steps; LAMMPS input in %s/in.pile\n", n, p.dt, p.kn, steps,
+              dir.c_str());
+  Result lmp;
+  double best_skin = 0.0;
+  if (lammps && std::system("command -v lmp > /dev/null 2>&1") == 0) {
+    double best = 1e300;
+    for (double skin : skins) {
+      const Result r = run_lammps(dir, skin, sweep_steps);
+      if (!r.ok) continue;
+      std::printf("  LAMMPS skin %.3g m: %.2f M particle-steps/s (%d steps)\n", skin, n * 1.0 * sweep_steps / r.seconds / 1e6,
+                  sweep_steps);
+      if (r.seconds < best) best = r.seconds, best_skin = skin;
+    }
+    if (best_skin > 0.0) lmp = run_lammps(dir, best_skin, steps);
+  } else if (lammps) {
+    std::printf("  lmp is not installed (Debian package `lammps`): SAND only\n");
+  }
+  const Result sand = run_sand(scene, steps, threads);
+  const double sand_rate = n * 1.0 * steps / sand.seconds;
+  std::printf("%-28s %12s %14s %16s %10s\n", "code", "seconds", "M p-steps/s", "KE (J)", "contacts");
+  if (lmp.ok) {
+    const double lmp_rate = n * 1.0 * steps / lmp.seconds;
+    char name[64];
+    std::snprintf(name, sizeof name, "LAMMPS (skin %.3g m)", best_skin);
+    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", name, lmp.seconds, lmp_rate / 1e6, lmp.kinetic, lmp.contacts);
+    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", ("SAND (" + std::to_string(threads) + " thread)").c_str(),
+                sand.seconds, sand_rate / 1e6, sand.kinetic, sand.contacts);
+    std::printf("ratio SAND / LAMMPS: %.2f\n", sand_rate / lmp_rate);
+  } else {
+    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", "SAND", sand.seconds, sand_rate / 1e6, sand.kinetic, sand.contacts);
+  }
+  return 0;
+}
