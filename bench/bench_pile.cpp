@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   s.settings.search = method == "grid" ? dem::SearchMethod::Grid
                       : method == "all_pairs" ? dem::SearchMethod::AllPairs
                                               : dem::SearchMethod::Nbs;
+  if (const char* m = std::getenv("SAND_BENCH_MARGIN")) s.settings.margin = std::atof(m);
   dem::SimulationOptions opt;
   opt.threads = threads;
   dem::Simulation sim(s, opt);

@@ -510,9 +510,12 @@ std::size_t Simulation::memory_bytes() const {
   std::size_t bytes = 0;
   const_cast<BlockArrays&>(w.s.blocks).for_each_array([&](auto& a) { bytes += a.capacity() * sizeof(a[0]); });
   const BlockPairs& P = w.s.pairs;
-  bytes += P.i.capacity() * (4 + 4 + 8 * 7 + 1);
+  bytes += P.i.capacity() * (4 + 4 + 8 * 3 + 1) + P.mr.capacity() * 8;
+  bytes += w.hot.capacity() * sizeof(HotBlock);
   bytes += w.s.wall_contacts.block.capacity() * (5 * 4 + 10 * 8 + 1);
-  bytes += (w.incidence.offset.capacity() + w.incidence.entry.capacity() + w.incidence.wall_offset.capacity()) * 4;
+  bytes += w.incidence.wall_offset.capacity() * 4;
+  bytes += w.pair_sums.capacity() * sizeof(BlockForce) + w.pair_chunk.capacity() * sizeof(std::size_t);
+  for (const auto& f : w.foreign) bytes += f.capacity() * sizeof(ForeignForce);
   bytes += (w.candidates.block_pairs.capacity() + w.candidates.wall_pairs.capacity()) * 8;
   bytes += w.s.poly_pairs.i.capacity() * (4 + 4 + 8 * 13 + 1) + w.s.poly_walls.block.capacity() * (5 * 4 + 13 * 8 + 1);
   bytes += w.s.shapes.local.capacity() * sizeof(Vec2) + w.s.shapes.offset.capacity() * 4;

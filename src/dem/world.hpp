@@ -9,6 +9,7 @@
 
 #include "contact/contact_lists.hpp"
 #include "contact/pair_params.hpp"
+#include "contact/pair_scatter.hpp"
 #include "contact/poly_lists.hpp"
 #include "model/blocks.hpp"
 #include "model/shapes.hpp"
@@ -69,6 +70,9 @@ struct World {
   double step_dissipated = 0.0;    // J, this step (adaptive damping reads it)
   int step_contacts = 0;
   std::vector<HotBlock> hot;        // packed copy of what the pair loop reads (contact stage)
+  std::vector<BlockForce> pair_sums;  // this step's disc-pair force on each block (pair_scatter.hpp)
+  std::vector<std::size_t> pair_chunk;  // first pair of each block chunk (+ the end)
+  std::vector<std::vector<ForeignForce>> foreign;  // per block chunk
   std::vector<double> chunk_diss;  // per fixed chunk of pairs
   std::vector<int> chunk_contacts;
   bool dashpot = false, friction = false;

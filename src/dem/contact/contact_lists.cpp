@@ -8,7 +8,7 @@ namespace dem {
 
 void BlockPairs::resize(std::size_t n) {
   i.resize(n), j.resize(n), ft.resize(n), cn.resize(n), active.resize(n);
-  fn.resize(n), force.resize(n);
+  fn.resize(n);
   if (rolling_history) mr.resize(n);
 }
 
@@ -19,18 +19,7 @@ void WallContacts::resize(std::size_t n) {
   if (rolling_history) mr.resize(n);
 }
 
-void Incidence::build(const BlockPairs& p, const WallContacts& w, std::size_t n) {
-  offset.assign(n + 1, 0);
-  for (std::size_t k = 0; k < p.size(); ++k) ++offset[p.i[k] + 1], ++offset[p.j[k] + 1];
-  for (std::size_t b = 0; b < n; ++b) offset[b + 1] += offset[b];
-  entry.resize(offset[n]);
-  std::vector<std::int32_t> fill(offset.begin(), offset.end() - 1);
-  // Pairs are sorted by (i, j): appending in pair order lists each block's partners ascending.
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const std::int32_t e = static_cast<std::int32_t>(k) << 1;
-    entry[fill[p.i[k]]++] = e;
-    entry[fill[p.j[k]]++] = e | 1;
-  }
+void Incidence::build(const WallContacts& w, std::size_t n) {
   wall_offset.assign(n + 1, 0);
   for (std::size_t k = 0; k < w.size(); ++k) ++wall_offset[w.block[k] + 1];
   for (std::size_t b = 0; b < n; ++b) wall_offset[b + 1] += wall_offset[b];
@@ -64,7 +53,6 @@ double merge_block_pairs(BlockPairs& pairs, const std::vector<std::uint64_t>& ca
     out.ft[k] = kept ? pairs.ft[o] : 0.0;
     out.active[k] = kept ? pairs.active[o] : 0;
     out.fn[k] = kept ? pairs.fn[o] : 0.0;
-    out.force[k] = kept ? pairs.force[o] : PairForce{};
     if (out.rolling_history) out.mr[k] = kept ? pairs.mr[o] : 0.0;
     if (kept) ++o;
   }

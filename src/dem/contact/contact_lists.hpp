@@ -3,8 +3,9 @@
 // spring (history) is carried across searches by merging the old and new sorted key lists, and
 // is dropped (with its energy counted as dissipated) when the pair separates. Block-block pairs
 // and block-wall contacts are separate lists so each gets its own specialised kernel. The
-// incidence lists let the force gather sum each block's forces in a fixed order (by partner),
-// so results are bit-identical whatever the thread count, margin or search method.
+// forces are summed per block in a fixed order (contact/pair_scatter.hpp, then the wall contacts
+// by the incidence list), so results are bit-identical whatever the thread count, margin or
+// search method.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -20,7 +21,8 @@ struct HotBlock {
   double x, y, vx, vy, spin, radius;
 };
 
-// Force and torques of one pair, packed: the force gather reads them by pair index.
+// Force and torques of one polygon pair, packed: the force gather reads them by pair index.
+// (Disc pairs add theirs straight into the blocks' sums: contact/pair_scatter.hpp.)
 struct PairForce {
   double fx = 0.0, fy = 0.0;  // N, force on j (on i: the opposite); exactly 0 when not touching
   double ti = 0.0, tj = 0.0;  // N m, torques on i and j
@@ -32,7 +34,6 @@ struct BlockPairs {
   std::vector<double> cn;               // N s/m, normal dashpot coefficient
   std::vector<std::uint8_t> active;     // touching at the last evaluation
   std::vector<double> fn;               // N, normal force (>= 0)
-  std::vector<PairForce> force;
   // Rolling resistance (contact/rolling.hpp): the rolling spring's moment on i (N m), kept only
   // when the scene has rolling (rolling_history set at build; empty otherwise).
   std::vector<double> mr;
@@ -56,12 +57,11 @@ struct WallContacts {
   void resize(std::size_t n);
 };
 
-// For each block, the entries of the pairs it belongs to: (pair << 1) | (1 if block is j).
+// For each block, its wall contacts (disc pairs add their forces straight into the blocks' sums,
+// contact/pair_scatter.hpp).
 struct Incidence {
-  std::vector<std::int32_t> offset;   // n + 1
-  std::vector<std::int32_t> entry;
   std::vector<std::int32_t> wall_offset;  // n + 1, into WallContacts (sorted by block)
-  void build(const BlockPairs& p, const WallContacts& w, std::size_t n_blocks);
+  void build(const WallContacts& w, std::size_t n_blocks);
 };
 
 // Replace `pairs` by the candidates, carrying history of pairs present in both.

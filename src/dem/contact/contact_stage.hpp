@@ -1,10 +1,13 @@
-// ContactStage: evaluates every candidate pair (geometry + law) in fixed chunks, in parallel.
-// ForceStage: sums each block's contact forces in a fixed order (disc partners ascending, disc
-// walls, then polygon partners ascending and polygon wall features, in list order) and adds gravity when the scene has it. The kernels are picked once, when the pipeline is
+// ContactStage: evaluates every candidate pair (geometry + law) in fixed chunks, in parallel;
+// disc pairs add their forces into the blocks' sums as they go (contact/pair_scatter.hpp).
+// ForceStage: adds to those sums each block's other contact forces in a fixed order (disc
+// walls, then polygon partners ascending and polygon wall features, in list order) and gravity
+// when the scene has it. The kernels are picked once, when the pipeline is
 // built, from what the scene enables (dashpot, friction, gravity).
 #pragma once
 #include <string>
 
+#include "contact/effect_kernels.hpp"
 #include "stage.hpp"
 #include "world.hpp"
 
@@ -19,7 +22,7 @@ class ContactStage final : public Stage {
 
  private:
   std::string name_ = "contacts";  // "contacts + rolling resistance + cohesion" when they run
-  void (*pairs_)(World&, std::size_t, std::size_t, struct KernelEnergy&) = nullptr;  // picked once
+  PairKernel pairs_ = nullptr;  // picked once; runs one block chunk (contact/pair_scatter.hpp)
   void (*walls_)(World&, std::size_t, std::size_t, struct KernelEnergy&) = nullptr;
   // Polygon kernels (contact/poly_kernels.hpp); null in a scene without polygons.
   void (*poly_pairs_)(World&, std::size_t, std::size_t, struct KernelEnergy&) = nullptr;

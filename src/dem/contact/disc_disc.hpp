@@ -6,14 +6,16 @@
 // tangential history. Mixed-material scenes look their parameters up per pair.
 // Rolling resistance (rolling.hpp) and cohesion (cohesion.hpp) are two more template flags,
 // instantiated only for scenes that have them: without, the kernel is the same code as before.
-// Energy: each pair's dissipation (linear_cundall.hpp) is summed per fixed chunk of pairs, then
-// chunk by chunk, so the totals do not depend on the thread count.
+// Forces go straight into the blocks' sums (contact/pair_scatter.hpp), in an order fixed by the
+// block chunks. Energy: each pair's dissipation (linear_cundall.hpp) is summed per fixed chunk,
+// then chunk by chunk, so the totals do not depend on the thread count.
 #pragma once
 #include <cmath>
 
 #include "contact/cohesion.hpp"
 #include "contact/contact_lists.hpp"
 #include "contact/linear_cundall.hpp"
+#include "contact/pair_scatter.hpp"
 #include "contact/pair_params.hpp"
 #include "contact/rolling.hpp"
 #include "model/blocks.hpp"
@@ -29,7 +31,7 @@ template <bool kDashpot, bool kFriction, bool kOneMaterial, bool kRolling = fals
           bool kCohesion = false>
 void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
                      const PairTable& table, double dt, std::size_t begin, std::size_t end,
-                     KernelEnergy& e) {
+                     const PairScatter& out, KernelEnergy& e) {
   const std::uint16_t* mat = B.material.data();
   double diss = 0.0;
   int contacts = 0;
@@ -43,10 +45,7 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
     if (d2 >= rsum * rsum && !P.active[p]) {
       // Not touching, and not within this step's window of touching (linear_cundall.hpp).
       const double reach = rsum + 0.5 * dt * std::sqrt(dvx * dvx + dvy * dvy);
-      if (d2 >= reach * reach) {
-        P.force[p] = PairForce{};
-        continue;
-      }
+      if (d2 >= reach * reach) continue;
     }
     const PairParams& pp = kOneMaterial ? table.table[0] : table(mat[i], mat[j]);
     const double d = std::sqrt(d2);
@@ -99,15 +98,13 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
     P.active[p] = touching;
     P.ft[p] = f.ft;
     P.fn[p] = f.fn;
-    if (!touching) {
-      P.force[p] = PairForce{};  // exact zeros: adding them leaves any sum unchanged
-      continue;
-    }
+    if (!touching) continue;  // no force: nothing to add (the sums skip it exactly)
     ++contacts;
+    const double fx = f.fn * nx - f.ft * ny, fy = f.fn * ny + f.ft * nx;
     if constexpr (kRolling)
-      P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft + mi, -lj * f.ft - mi};
+      out.add(i, j, fx, fy, -li * f.ft + mi, -lj * f.ft - mi);
     else
-      P.force[p] = {f.fn * nx - f.ft * ny, f.fn * ny + f.ft * nx, -li * f.ft, -lj * f.ft};
+      out.add(i, j, fx, fy, -li * f.ft, -lj * f.ft);
   }
   e.dissipated += diss;
   e.contacts += contacts;

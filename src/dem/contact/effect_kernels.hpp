@@ -10,11 +10,16 @@ struct World;
 struct KernelEnergy;
 
 using ContactKernel = void (*)(World&, std::size_t, std::size_t, KernelEnergy&);
+using PairKernel = void (*)(World&, std::size_t block_chunk, KernelEnergy&);
 
 struct EffectKernels {
-  ContactKernel pairs = nullptr;
+  PairKernel pairs = nullptr;
   ContactKernel walls = nullptr;
 };
+
+struct PairScatter;
+// Zeroes a block chunk's sums and empties its foreign list; the chunk's view (contact_stage.cpp).
+PairScatter begin_block_chunk(World& w, std::size_t chunk);
 
 EffectKernels pick_effect_kernels(bool dashpot, bool friction, bool one_material, bool rolling,
                                   bool cohesion);

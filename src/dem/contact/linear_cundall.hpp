@@ -13,6 +13,9 @@
 // restitution of e = 0.3 by ~64 omega*dt percent and gains or loses ~(omega dt)^2 of the energy
 // in each elastic collision; averaging integrates the kink exactly for steady approach.
 #pragma once
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 
 #include "contact/pair_params.hpp"
@@ -38,23 +41,40 @@ inline double window_fraction(double d, double h) {
   return (d + h) / (2.0 * h);
 }
 
+// c ? a : b without a branch (compilers turn the ternary into a jump when they guess it is
+// predictable; on a random condition that jump is mispredicted half the time).
+inline double select(bool c, double a, double b) {
+  const std::uint64_t m = 0 - static_cast<std::uint64_t>(c);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) | (std::bit_cast<std::uint64_t>(b) & ~m));
+}
+
 template <bool kDashpot, bool kFriction>
 inline LinearCundallOut linear_cundall(const PairParams& pp, double cn, double delta, double vn,
                                        double vt, double ft_old, double dt) {
   LinearCundallOut o;
   const double h = 0.5 * std::abs(vn) * dt;
-  double fn = pp.kn * window_mean(delta, h);
+  double fn;
   if constexpr (kDashpot) {
-    if (vn < 0.0)  // approaching: spring plus dashpot while touching
-      fn += cn * -vn * window_fraction(delta, h);
-    else           // separating: kn*delta - cn*vn, clamped, i.e. a spring shifted by cn vn / kn
-      fn = pp.kn * window_mean(delta - cn * vn * pp.inv_kn, h);
+    // Approaching: spring plus dashpot while touching. Separating: kn*delta - cn*vn, clamped,
+    // i.e. a spring shifted by cn vn / kn. A lasting contact (overlap beyond the window in
+    // both forms, the common case in a dense pack) takes the branch-free path: the sign of vn
+    // is random there, and a branch on it is mispredicted half the time. Same values either way.
+    const double shifted = delta - cn * vn * pp.inv_kn;
+    const bool approaching = vn < 0.0;
+    if (select(approaching, delta, shifted) >= h)
+      fn = select(approaching, pp.kn * delta - cn * vn, pp.kn * shifted);
+    else if (approaching)
+      fn = pp.kn * window_mean(delta, h) + cn * -vn * window_fraction(delta, h);
+    else
+      fn = pp.kn * window_mean(shifted, h);
+  } else {
+    fn = pp.kn * window_mean(delta, h);
   }
   o.fn = fn;
   if constexpr (kFriction) {
     const double ft = ft_old - pp.kt * vt * dt;
     const double cap = pp.friction * fn;
-    o.ft = std::abs(ft) > cap ? std::copysign(cap, ft) : ft;
+    o.ft = std::max(-cap, std::min(ft, cap));  // Coulomb's cap, without a branch
   }
   return o;
 }

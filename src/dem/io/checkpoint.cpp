@@ -93,7 +93,8 @@ void put_state(Writer& o, const State& s) {
   o.pod(s.time), o.pod(s.steps);
   const_cast<BlockArrays&>(s.blocks).for_each_array([&](auto& a) { o.vec(a); });
   const BlockPairs& P = s.pairs;
-  o.vec(P.i), o.vec(P.j), o.vec(P.ft), o.vec(P.cn), o.vec(P.active), o.vec(P.fn), o.vec(P.force);
+  o.vec(P.i), o.vec(P.j), o.vec(P.ft), o.vec(P.cn), o.vec(P.active), o.vec(P.fn);
+  o.vec(std::vector<PairForce>{});  // versions 1-3 kept each disc pair's force record here
   const WallContacts& C = s.wall_contacts;
   o.vec(C.block), o.vec(C.group), o.vec(C.lo), o.vec(C.hi), o.vec(C.piece), o.vec(C.ft);
   o.vec(C.cn), o.vec(C.active), o.vec(C.fn), o.vec(C.fx), o.vec(C.fy), o.vec(C.tq), o.vec(C.px);
@@ -221,11 +222,12 @@ void get_state(Reader& in, State& s, const Scene& sc, unsigned version) {
   if (!same) throw FormatError("block arrays differ in length");
   BlockPairs& P = s.pairs;
   in.vec(P.i), in.vec(P.j), in.vec(P.ft), in.vec(P.cn), in.vec(P.active), in.vec(P.fn);
-  in.vec(P.force);
+  std::vector<PairForce> old_force;  // versions 1-3: each disc pair's force record; 4: empty
+  in.vec(old_force);
   const std::size_t np = P.i.size();
   for (auto* v : {&P.ft, &P.cn, &P.fn})
     if (v->size() != np) throw FormatError("contact arrays differ in length");
-  if (P.force.size() != np) throw FormatError("contact arrays differ in length");
+  if (!old_force.empty() && old_force.size() != np) throw FormatError("contact arrays differ in length");
   if (P.j.size() != np || P.active.size() != np) throw FormatError("contact arrays differ in length");
   for (std::size_t p = 0; p < np; ++p)
     if (P.i[p] < 0 || P.j[p] <= P.i[p] || static_cast<std::size_t>(P.j[p]) >= n ||
@@ -282,7 +284,7 @@ void decode_checkpoint(const std::vector<char>& bytes, Scene& scene, State& s) {
   for (char c : kMagic)
     if (in.pod<char>() != c) throw FormatError("not a SAND checkpoint (bad magic)");
   const auto version = in.pod<std::uint32_t>();
-  if (version != kCheckpointVersion && version != 1 && version != 2)
+  if (version != kCheckpointVersion && (version < 1 || version > 3))
     throw FormatError("checkpoint version " + std::to_string(version) + " is not supported (expected " +
                       std::to_string(kCheckpointVersion) + ")");
   std::vector<char> body;

@@ -14,8 +14,10 @@ struct State;
 namespace io {
 
 // Version 2 adds polygon shapes and contact lists; version 3 adds the effects (rolling damping,
-// the pore fluid, rolling springs) at the end. Version 1 (discs only) and 2 files still load.
-inline constexpr unsigned kCheckpointVersion = 3;
+// the pore fluid, rolling springs) at the end; version 4 drops the disc pairs' force records (the
+// disc kernel adds forces straight into the blocks' sums; an empty array keeps the layout).
+// Versions 1 (discs only) to 3 still load.
+inline constexpr unsigned kCheckpointVersion = 4;
 
 std::vector<char> encode_checkpoint(const Scene& scene, const State& s);
 // Throws FormatError (with a message) on anything malformed.

@@ -176,7 +176,7 @@ void remove_block_at(World& w, std::size_t k) {
   for (std::size_t p = 0; p < PP.size(); ++p) {
     if (PP.i[p] == static_cast<int>(k) || PP.j[p] == static_cast<int>(k)) continue;
     PP.i[o] = PP.i[p], PP.j[o] = PP.j[p], PP.ft[o] = PP.ft[p], PP.cn[o] = PP.cn[p];
-    PP.active[o] = PP.active[p], PP.fn[o] = PP.fn[p], PP.force[o] = PP.force[p];
+    PP.active[o] = PP.active[p], PP.fn[o] = PP.fn[p];
     if (PP.rolling_history) PP.mr[o] = PP.mr[p];
     fix(PP.i[o]), fix(PP.j[o]);
     ++o;
@@ -195,7 +195,7 @@ void remove_block_at(World& w, std::size_t k) {
     ++o;
   }
   CC.resize(o);
-  w.incidence.build(w.s.pairs, w.s.wall_contacts, B.size());
+  w.incidence.build(w.s.wall_contacts, B.size());
   if (w.polygons) {  // the polygon lists likewise (the block's shape stays, unused)
     PolyPairs& PQ = w.s.poly_pairs;
     o = 0;

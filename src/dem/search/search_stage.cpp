@@ -29,7 +29,7 @@ void run_search(World& w) {
       merge_block_pairs(w.s.pairs, w.candidates.block_pairs, B.inv_mass, B.material, w.table);
   w.s.energy.dissipated += merge_wall_contacts(w.s.wall_contacts, w.candidates.wall_pairs, w.walls,
                                                B.inv_mass, B.material, w.table);
-  w.incidence.build(w.s.pairs, w.s.wall_contacts, B.size());
+  w.incidence.build(w.s.wall_contacts, B.size());
   if (w.polygons) {
     w.s.energy.dissipated +=
         merge_poly_pairs(w.s.poly_pairs, w.poly_candidates.block_pairs, B, w.s.shapes, w.table);
