@@ -35,6 +35,8 @@ sand_test(test_incline unit)
 sand_test(test_nbs unit)
 sand_test(test_energy unit)
 sand_test(test_determinism unit)
+# Two OpenMP threads on a machine that is running other tests: sleep at barriers, not spin.
+set_tests_properties(test_determinism PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 sand_test(test_walls unit)
 sand_test(test_polygon unit)
 sand_test(test_polygon_dynamics unit)

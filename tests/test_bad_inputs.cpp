@@ -145,8 +145,9 @@ const std::vector<Case>& cases() {
       {"spline_curvature",
        H + "scene:spline { points = {{0, 0}, {1, 1}, {2, 0}}, max_curvature = -1 }\n", 3,
        "max_curvature", "> 0"},
-      {"wall_far_too_long",  // found by fuzz_checkpoint: billions of pieces
-       H + "scene:segment { from = {-1e9, 0}, to = {1e9, 0} }\nscene:disc { x = 0, y = 0.01, "
+      {"wall_far_too_long",  // found by fuzz_checkpoint: billions of pieces (a slanted line
+                             // is cut about a cell long; a horizontal one stays one piece)
+       H + "scene:segment { from = {-1e9, -1e9}, to = {1e9, 1e9} }\nscene:disc { x = 0, y = 0.01, "
            "radius = 0.001 }\n"
            "local sim = scene:simulate()\n",
        5, "points", "pieces"},

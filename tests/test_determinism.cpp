@@ -46,3 +46,54 @@ TEST_CASE("the same scene gives bit-identical states", "[determinism]") {
   }
   omp_set_num_threads(1);
 }
+
+namespace {
+// Above the sizes where the loops go parallel (src/dem/parallel.hpp: 16,384 blocks or pairs),
+// so 2 threads really split the work, and more than one fixed block chunk
+// (contact/pair_scatter.hpp), so pairs whose j lies in a later chunk take the foreign lists.
+Scene big_pile(bool effects) {
+  Scene s;
+  Material m = test::material(2500, 1e5, 0.5, 0.5);
+  if (effects) m.rolling = 0.05, m.cohesion = 0.02, m.rolling_damping = 0.3;
+  s.add_material(m);
+  const int cols = 160, rows = 115;  // 18,400 discs (+ polygons with effects)
+  const double pitch = 0.002;
+  test::polyline(s, {{0, 0.4}, {0, 0}, {cols * pitch + 0.002, 0}, {cols * pitch + 0.002, 0.4}});
+  std::uint64_t st = 7;
+  auto u = [&] {
+    st = st * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(st >> 11) * 0x1.0p-53;
+  };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i)
+      test::disc(s, 0.0015 + i * pitch + 0.0005 * (j % 2), 0.0012 + j * pitch * 0.87, 0.00085 + 0.0003 * u(),
+                 {0.05 * (u() - 0.5), 0.05 * (u() - 0.5)});
+  if (effects) {
+    for (int i = 0; i < 40; ++i) {  // squares dropped on top
+      BlockSpec b;
+      b.kind = BlockKind::Polygon;
+      const double x = 0.01 + i * 0.0075, y = rows * pitch * 0.87 + 0.004, h = 0.0016;
+      b.vertices = {{x - h, y - h}, {x + h, y - h}, {x + h, y + h}, {x - h, y + h}};
+      s.add_block(b);
+    }
+    s.settings.damping = DampingKind::Local;
+    s.settings.damping_value = 0.05;
+    FluidSpec f;
+    f.level = 0.1;
+    s.set_fluid(f);
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("bit-identical with 1 and 2 threads where the loops really run in parallel",
+          "[determinism]") {
+  for (const bool effects : {false, true}) {
+    INFO((effects ? "rolling, cohesion, polygons, local damping, fluid" : "discs"));
+    const Scene s = big_pile(effects);
+    REQUIRE(s.blocks.size() > 16384);
+    const auto one = hash_after(s, 1, 150);
+    CHECK(hash_after(s, 2, 150) == one);
+  }
+  omp_set_num_threads(1);
+}

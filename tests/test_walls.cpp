@@ -65,3 +65,33 @@ TEST_CASE("a disc rolling across a smooth polyline joint keeps one contact", "[w
   CHECK(sim.blocks().x[0] > 0.05);  // it crossed the joint
   CHECK(max_contacts == 1);
 }
+
+TEST_CASE("a long horizontal floor stays one piece; discs roll on it as on a short one", "[walls]") {
+  // A run-out floor 2 km long (1 mm discs): one piece, not one per search cell of its length.
+  auto roll = [](double half_length, std::size_t* pieces) {
+    Scene s;
+    s.add_material(test::material(2500, 1e5, 0.5, 0.5));
+    test::segment(s, {-half_length, 0}, {half_length, 0});
+    for (int k = 0; k < 20; ++k) test::disc(s, 0.003 * k, 0.001 + 1e-5 * k, 0.001, {0.2, -0.01 * k});
+    Simulation sim(std::move(s));
+    *pieces = sim.walls().pieces.size();
+    sim.run(3000);
+    return sim.blocks();
+  };
+  std::size_t long_pieces = 0, short_pieces = 0;
+  const BlockArrays a = roll(1000.0, &long_pieces), b = roll(0.5, &short_pieces);
+  CHECK(long_pieces == 1);
+  CHECK(short_pieces == 1);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    CHECK(a.x[k] == Approx(b.x[k]).margin(1e-9));
+    CHECK(a.y[k] == Approx(b.y[k]).margin(1e-9));
+    CHECK(a.spin[k] == Approx(b.spin[k]).margin(1e-6));
+  }
+  // A slanted line is still cut about a search cell long (its rectangle stays thin).
+  Scene s;
+  s.add_material(test::material(2500, 1e5));
+  test::segment(s, {0, 0}, {1, 1});
+  test::disc(s, 0.5, 0.52, 0.001);
+  Simulation slanted(std::move(s));
+  CHECK(slanted.walls().pieces.size() > 100);
+}

@@ -73,18 +73,23 @@ int piece_count(const WallPieces& wp, double length, double max_piece, int wall,
   if (!(n <= kMaxWallPieces - static_cast<double>(wp.pieces.size()))) {
     char msg[300];
     std::snprintf(msg, sizeof msg,
-                  "wall %d would be cut into more than %.0f pieces in all: it is %.4g m long and a "
-                  "piece is at most %.4g m (the largest block's diameter plus the search margin)",
+                  "wall %d would be cut into more than %.0f pieces in all: it spans %.4g m and a "
+                  "piece at most %.4g m (the largest block's diameter plus the search margin)",
                   wall, kMaxWallPieces, length, max_piece);
     throw SceneError(msg, key);
   }
   return static_cast<int>(n);
 }
 
-// Appends the line a->b cut into pieces no longer than max_piece.
+// Appends the line a->b cut into pieces whose bounding rectangles are at most max_piece thick
+// (the search maps a piece by its rectangle, clipped to the cells the blocks occupy): a slanted
+// line is cut into pieces about a cell long, a horizontal or vertical one stays whole, so a long
+// run-out floor costs one piece, not one per cell of its length (memory that grew with the
+// domain). How a line is cut changes no contact result (closest_on_line_part).
 void add_segment_pieces(WallPieces& wp, Vec2 a, Vec2 b, int wall, double max_piece) {
   const double len = norm(b - a);
-  const int n = piece_count(wp, len, max_piece, wall, "points");
+  const double thick = len > 0.0 ? std::min(std::abs(b.x - a.x), std::abs(b.y - a.y)) : 0.0;
+  const int n = piece_count(wp, thick, max_piece, wall, "points");
   for (int k = 0; k < n; ++k) {
     WallPiece p;
     p.kind = PieceKind::Segment;

@@ -1,6 +1,7 @@
 // WallPieces: every wall compiled into short primitive pieces (segments and sub-arcs).
-// Rationale: the search maps each piece by its own bounding rectangle (a piece is never longer
-// than a search cell, so a long diagonal wall covers few cells), and the contact stage treats
+// Rationale: the search maps each piece by its own bounding rectangle (a piece's rectangle is
+// never thicker than a search cell, so a long diagonal wall covers few cells, and a long straight
+// horizontal or vertical wall stays one piece), and the contact stage treats
 // consecutive pieces whose directions differ by less than ~30 degrees as one smooth wall: they
 // share a `group`, and a block has one contact per group, carrying its tangential spring.
 // Polygon blocks also need the wall's real vertices (corners: free ends and joints that are not

@@ -151,7 +151,13 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
         if (near_piece(in, order_[q], piece)) out.wall_pairs.push_back(pair_key(order_[q], wall_piece_[k]));
     }
   }
-  std::sort(out.block_pairs.begin(), out.block_pairs.end());
+  // Sorted by (i, j): a radix sort on the bits the keys use (i < 2^bb in the high word).
+  const std::uint64_t top = (static_cast<std::uint64_t>(in.n) << 32) | 0xffffffffull;
+  if (out.block_pairs.size() >= 4096) {
+    std::vector<std::uint64_t> scratch;  // transient, as std::sort's own would be
+    radix_sort(out.block_pairs, scratch, bits_for(top));
+  }
+  else std::sort(out.block_pairs.begin(), out.block_pairs.end());
   std::sort(out.wall_pairs.begin(), out.wall_pairs.end());
 }
 

@@ -1,0 +1,126 @@
+// bench_scaling: particle-steps per second versus the number of discs (issue #8: within 20 %
+// from 10,000 to 1,000,000 discs), and bytes per disc.
+// Usage: bench_scaling [steps=600] [max_n=1000000] [threads=1] [--csv FILE] [--png FILE]
+//                      [--reorder K] [--shuffle]
+// Every pile is the same physical state: the settled 10,000-disc benchmark tile (bench/pile.hpp,
+// 100 x 100 discs) repeated side by side in one box, so a pile of N discs is N / 10,000 tiles
+// wide and 100 discs high (a pile 1,000 discs high would squeeze its bottom discs by 80 % of a
+// radius at kn = 1e5 N/m). A pile is built from the cached tile, not settled for hours
+// (CLARIFICATIONS.md). --shuffle numbers the discs in random order (the order a generator or a
+// long flow leaves them in); --reorder K re-orders them spatially every K steps.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "pile.hpp"
+#include "world.hpp"
+#ifdef SAND_BENCH_PLOTS
+#include <QApplication>
+
+#include "accuracy/plot.hpp"
+#endif
+
+namespace {
+
+dem::Scene tiled_pile(const dem::Scene& tile, int tiles, bool shuffle) {
+  dem::Scene s = tile;
+  const dem::WallSpec& box = tile.walls[0];
+  const double w = box.points[2].x, h = box.points[0].y;
+  s.blocks.clear();
+  for (int t = 0; t < tiles; ++t)
+    for (const dem::BlockSpec& b : tile.blocks) {
+      dem::BlockSpec c = b;
+      c.position.x += t * w;
+      s.blocks.push_back(c);
+    }
+  if (shuffle) {
+    std::uint64_t st = 77;
+    for (std::size_t k = s.blocks.size(); k > 1; --k) {  // Fisher-Yates, a fixed seed
+      st = st * 6364136223846793005ull + 1442695040888963407ull;
+      std::swap(s.blocks[k - 1], s.blocks[(st >> 33) % k]);
+    }
+  }
+  s.walls[0].points = {{0, h}, {0, 0}, {tiles * w, 0}, {tiles * w, h}};
+  return s;
+}
+
+struct Row {
+  int n;
+  double rate, bytes_per_disc, contacts_per_disc;
+  unsigned long long searches;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int steps = 600, max_n = 1000000, threads = 1, reorder = 0;
+  bool shuffle = false;
+  std::string csv, png;
+  int positional = 0;
+  for (int a = 1; a < argc; ++a) {
+    const std::string k = argv[a];
+    if (k == "--csv" && a + 1 < argc) csv = argv[++a];
+    else if (k == "--png" && a + 1 < argc) png = argv[++a];
+    else if (k == "--reorder" && a + 1 < argc) reorder = std::atoi(argv[++a]);
+    else if (k == "--shuffle") shuffle = true;
+    else if (positional == 0) steps = std::atoi(argv[a]), ++positional;
+    else if (positional == 1) max_n = std::atoi(argv[a]), ++positional;
+    else if (positional == 2) threads = std::atoi(argv[a]), ++positional;
+    else {
+      std::fprintf(stderr, "usage: bench_scaling [steps] [max_n] [threads] [--csv F] [--png F] [--reorder K] [--shuffle]\n");
+      return 2;
+    }
+  }
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  const dem::Scene tile = bench::settled_pile(10000);
+  std::vector<Row> rows;
+  std::printf("%9s %7s %9s %12s %9s %11s %11s\n", "discs", "steps", "seconds", "M p-steps/s", "vs 10k",
+              "B/disc", "contacts/N");
+  for (int tiles : {1, 4, 10, 25, 50, 100}) {
+    const int n = tiles * 10000;
+    if (n > max_n) break;
+    dem::Scene s = tiled_pile(tile, tiles, shuffle);
+    s.settings.reorder_every = reorder;
+    dem::SimulationOptions opt;
+    opt.threads = threads;
+    dem::Simulation sim(std::move(s), opt);
+    sim.run(100);  // the seams between tiles settle; the first searches and allocations
+    const auto searches0 = sim.searches();
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.run(steps);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    Row r{n, n * 1.0 * steps / secs, sim.memory_bytes() / static_cast<double>(n),
+          sim.contact_count() / static_cast<double>(n), sim.searches() - searches0};
+    rows.push_back(r);
+    std::printf("%9d %7d %9.3f %12.2f %9.3f %11.0f %11.3f\n", n, steps, secs, r.rate / 1e6, r.rate / rows[0].rate,
+                r.bytes_per_disc, r.contacts_per_disc);
+  }
+  if (!csv.empty()) {
+    std::ofstream o(csv);
+    o << "discs,particle_steps_per_s,ratio_to_first,bytes_per_disc,contacts_per_disc,searches\n";
+    for (const Row& r : rows)
+      o << r.n << ',' << r.rate << ',' << r.rate / rows[0].rate << ',' << r.bytes_per_disc << ','
+        << r.contacts_per_disc << ',' << r.searches << '\n';
+  }
+#ifdef SAND_BENCH_PLOTS
+  if (!png.empty()) {
+    setenv("QT_QPA_PLATFORM", "offscreen", 0);
+    int qargc = 1;
+    QApplication app(qargc, argv);  // Qt Charts are widgets
+    acc::Series s{"SAND, " + std::to_string(threads) + " thread(s)", {}, {}};
+    for (const Row& r : rows) s.x.push_back(r.n), s.y.push_back(r.rate / 1e6);
+    acc::save_chart_png(png, {"Throughput versus pile size (settled pile, 100 discs high)", "discs",
+                              "million particle-steps per second", true, false},
+                        {s});
+  }
+#else
+  if (!png.empty()) std::fprintf(stderr, "bench_scaling: built without Qt Charts: no PNG\n");
+#endif
+  return 0;
+}
