@@ -30,6 +30,7 @@ struct Row {
   std::string search;
   double bytes, search_bytes, rate, extent;
   long rss_kb;
+  unsigned long long searches;
 };
 
 std::size_t wall_bytes(const dem::WallPieces& w) {
@@ -54,6 +55,7 @@ Row measure(const dem::Scene& pile, double widen, dem::SearchMethod m, int steps
   s.settings.search = m;
   dem::Simulation sim(std::move(s));
   sim.run(100);
+  const auto searches0 = sim.searches();
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(steps);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -62,7 +64,7 @@ Row measure(const dem::Scene& pile, double widen, dem::SearchMethod m, int steps
   for (double x : sim.blocks().x) xmax = std::max(xmax, x);
   Row r{widen, dem::to_string(m), static_cast<double>(sim.memory_bytes() + wall_bytes(world.walls)),
         static_cast<double>(world.search->memory_bytes()), pile.blocks.size() * 1.0 * steps / secs, xmax / w,
-        bench::peak_rss_kb()};
+        bench::peak_rss_kb(), sim.searches() - searches0};
   return r;
 }
 
@@ -85,14 +87,14 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const dem::Scene pile = bench::settled_pile(n);
   std::vector<Row> rows;
-  std::printf("%8s %6s %14s %14s %12s %14s\n", "floor", "search", "engine MB", "search MB", "M p-steps/s",
-              "front / width");
+  std::printf("%8s %6s %14s %14s %12s %14s %9s\n", "floor", "search", "engine MB", "search MB", "M p-steps/s",
+              "front / width", "searches");
   for (const dem::SearchMethod m : {dem::SearchMethod::Nbs, dem::SearchMethod::Grid})
     for (double widen : {1.0, 10.0, 100.0, 1000.0}) {
       const Row r = measure(pile, widen, m, steps);
       rows.push_back(r);
-      std::printf("%7.0fx %6s %14.3f %14.3f %12.2f %14.3f\n", widen, r.search.c_str(), r.bytes / 1e6,
-                  r.search_bytes / 1e6, r.rate / 1e6, r.extent);
+      std::printf("%7.0fx %6s %14.3f %14.3f %12.2f %14.3f %9llu\n", widen, r.search.c_str(), r.bytes / 1e6,
+                  r.search_bytes / 1e6, r.rate / 1e6, r.extent, r.searches);
     }
   if (!csv.empty()) {
     std::ofstream o(csv);

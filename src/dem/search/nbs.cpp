@@ -9,7 +9,7 @@ namespace dem {
 
 std::size_t NbsSearch::memory_bytes() const {
   return keyed_.capacity() * 8 + tmp_.capacity() * 8 + order_.capacity() * 4 +
-         cells_.capacity() * sizeof(Cell) + wall_cells_.capacity() * 8;
+         cells_.capacity() * sizeof(Cell);
 }
 
 namespace {
@@ -121,34 +121,23 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   }
 
   if (in.walls && !in.walls->pieces.empty()) {
-    // Map each piece by its bounding rectangle (grown by the reach of the largest block).
-    wall_cells_.clear();
-    wall_piece_.clear();
+    // Each piece against the occupied cells of its bounding rectangle (grown by the reach of the
+    // largest block), row by row: a binary search finds the row's first occupied cell in range.
+    // Nothing is stored per covered cell, so a long floor under an empty stretch costs nothing.
     const double reach = in.r_max + in.margin;
+    auto by_key = [](const Cell& c, std::uint64_t k) { return c.key < k; };
     for (std::size_t p = 0; p < in.walls->pieces.size(); ++p) {
+      const WallPiece& piece = in.walls->pieces[p];
       CellRange cr;
-      if (!f.range(in.walls->pieces[p].bounds(), reach, cr)) continue;
-      for (std::int64_t cy = cr.y0; cy <= cr.y1; ++cy)
-        for (std::int64_t cx = cr.x0; cx <= cr.x1; ++cx) {
-          wall_cells_.push_back((static_cast<std::uint64_t>(cy) << 32) | static_cast<std::uint64_t>(cx));
-          wall_piece_.push_back(static_cast<std::uint32_t>(p));
-        }
-    }
-    // Match wall cells with occupied cells (cells_ is sorted by key): look up each wall cell.
-    std::vector<std::uint32_t> widx(wall_cells_.size());
-    for (std::size_t k = 0; k < widx.size(); ++k) widx[k] = static_cast<std::uint32_t>(k);
-    std::sort(widx.begin(), widx.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return wall_cells_[a] != wall_cells_[b] ? wall_cells_[a] < wall_cells_[b] : a < b;
-    });
-    std::size_t c = 0;
-    for (std::uint32_t k : widx) {  // merge two sorted sequences
-      const std::uint64_t key = wall_cells_[k];
-      while (c < cells_.size() && cells_[c].key < key) ++c;
-      if (c == cells_.size()) break;
-      if (cells_[c].key != key) continue;
-      const WallPiece& piece = in.walls->pieces[wall_piece_[k]];
-      for (std::uint32_t q = cells_[c].begin; q < cells_[c].end; ++q)
-        if (near_piece(in, order_[q], piece)) out.wall_pairs.push_back(pair_key(order_[q], wall_piece_[k]));
+      if (!f.range(piece.bounds(), reach, cr)) continue;
+      for (std::int64_t cy = cr.y0; cy <= cr.y1; ++cy) {
+        const std::uint64_t row = static_cast<std::uint64_t>(cy) << 32;
+        const std::uint64_t last = row | static_cast<std::uint64_t>(cr.x1);
+        auto c = std::lower_bound(cells_.begin(), cells_.end(), row | static_cast<std::uint64_t>(cr.x0), by_key);
+        for (; c != cells_.end() && c->key <= last; ++c)
+          for (std::uint32_t q = c->begin; q < c->end; ++q)
+            if (near_piece(in, order_[q], piece)) out.wall_pairs.push_back(pair_key(order_[q], static_cast<std::uint32_t>(p)));
+      }
     }
   }
   // Sorted by (i, j): a radix sort on the bits the keys use (i < 2^bb in the high word).

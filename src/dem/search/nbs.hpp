@@ -5,8 +5,10 @@
 // the domain has rows and columns; we build the same row-then-column lists with a sort of the
 // blocks' (row, column) keys instead, and walk the lower row with a pointer that only advances
 // (still no binary search). Memory is then O(N) whatever the domain's size or the blocks'
-// spread: a run-out 1000 times longer than the pile costs no more memory. Walls are mapped by
-// the bounding rectangle of each piece (pieces are at most a cell long) into the same cells.
+// spread: a run-out 1000 times longer than the pile costs no more memory. Walls: each piece is
+// matched with the occupied cells of its bounding rectangle (one binary search per row of the
+// rectangle; a piece's rectangle is at most a cell thick), so a long floor under empty ground
+// costs neither memory nor time.
 #pragma once
 #include "search/search.hpp"
 
@@ -27,8 +29,6 @@ class NbsSearch final : public Search {
   std::vector<std::uint64_t> tmp_;    // radix sort scratch
   std::vector<std::uint32_t> order_;  // blocks in cell order
   std::vector<Cell> cells_;
-  std::vector<std::uint64_t> wall_cells_;  // (cell key, piece) pairs
-  std::vector<std::uint32_t> wall_piece_;
 };
 
 }  // namespace dem
