@@ -43,6 +43,7 @@ sand_test(test_arc unit)
 sand_test(test_cost_estimate unit)
 sand_test(test_probes unit)
 sand_test(test_restart unit)
+sand_test(test_reorder unit)
 # The fuzzers' corpus, through the fuzz entry functions, with the normal compiler.
 sand_lua_test(test_fuzz_corpus unit fuzz/fuzz_entries.cpp)
 target_compile_definitions(test_fuzz_corpus PRIVATE SAND_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")

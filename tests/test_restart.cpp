@@ -219,6 +219,18 @@ TEST_CASE("restart: spatial re-ordering and the reference searches continue bit-
   Scene reorder = disc_pile(DampingKind::Local, 0.1);
   reorder.settings.reorder_every = 700;  // a re-ordering in each half
   CHECK(check_restart(reorder, 1000, "reorder") > 20);
+  {  // ... a real one: the stage is in the pipeline, and it moves the blocks in memory
+    Simulation sim(reorder);
+    const auto effects = sim.effects();
+    REQUIRE(std::find(effects.begin(), effects.end(), "reorder") != effects.end());
+    sim.run(699);
+    const std::vector<std::int32_t> before = sim.blocks().id;
+    sim.run(1);
+    CHECK(sim.blocks().id != before);
+    std::vector<std::int32_t> sorted = sim.blocks().id;
+    std::sort(sorted.begin(), sorted.end());
+    CHECK(sorted == before);  // a permutation of the same ids
+  }
   for (const SearchMethod m : {SearchMethod::Grid, SearchMethod::AllPairs}) {
     INFO(to_string(m));
     Scene s = disc_pile(DampingKind::Local, 0.1);

@@ -11,6 +11,7 @@ add_library(sand_dem STATIC
   search/full_grid.cpp
   search/nbs.cpp
   search/search_stage.cpp
+  search/reorder_stage.cpp
   contact/restitution.cpp
   contact/pair_params.cpp
   contact/contact_lists.cpp

@@ -15,6 +15,7 @@
 #include "effects/wall_motion.hpp"
 #include "integrate/leapfrog.hpp"
 #include "probe/probe_set.hpp"
+#include "search/reorder_stage.hpp"
 #include "search/search_stage.hpp"
 #include "world.hpp"
 
@@ -246,6 +247,9 @@ void Simulation::build(State* restored) {
   stages_.push_back(std::make_unique<DriftStage>());
   if (moving) stages_.push_back(std::make_unique<MovingWalls>(std::move(rest_walls)));
   if (timed) stages_.push_back(std::make_unique<TimedWalls>());
+  // Spatial re-ordering (search/reorder_stage.hpp): right before the search, which it forces.
+  if (sc.settings.reorder_every > 0)
+    stages_.push_back(std::make_unique<ReorderStage>(sc.settings.reorder_every));
   stages_.push_back(std::make_unique<SearchStage>());
   stages_.push_back(std::make_unique<ContactStage>(w));
   stages_.push_back(std::make_unique<ForceStage>(w));
@@ -383,13 +387,23 @@ const State& Simulation::last_good() const { return *last_good_; }
 
 int Simulation::index_of(int id) const {
   const auto& ids = w_->s.blocks.id;
-  // Ids ascend with index unless blocks were re-ordered: try the direct slot, then search.
-  if (id >= 0 && id < static_cast<int>(ids.size()) && ids[id] == id) return id;
-  const auto it = std::lower_bound(ids.begin(), ids.end(), id);
-  if (it != ids.end() && *it == id) return static_cast<int>(it - ids.begin());
-  for (std::size_t k = 0; k < ids.size(); ++k)
-    if (ids[k] == id) return static_cast<int>(k);
-  return -1;
+  const int n = static_cast<int>(ids.size());
+  if (id < 0) return -1;
+  // Ids equal indices until blocks are removed or re-ordered: try the direct slot first.
+  if (id < n && ids[id] == id) return id;
+  // Then the id -> index cache, checked against the ids (so it is never wrong, only stale), and
+  // rebuilt when stale: ids are in no particular order after a re-ordering.
+  auto& slot = slot_of_id_;
+  if (static_cast<std::size_t>(id) < slot.size()) {
+    const int k = slot[id];
+    if (k >= 0 && k < n && ids[k] == id) return k;
+  }
+  std::int32_t max_id = -1;
+  for (const std::int32_t v : ids) max_id = std::max(max_id, v);
+  slot.assign(static_cast<std::size_t>(max_id + 1), -1);
+  for (int k = 0; k < n; ++k)
+    if (ids[k] >= 0) slot[ids[k]] = k;
+  return static_cast<std::size_t>(id) < slot.size() ? slot[id] : -1;
 }
 
 Energy Simulation::energy() const { return compute_energy(*w_); }

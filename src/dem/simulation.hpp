@@ -112,6 +112,7 @@ class Simulation {
   std::unique_ptr<WallPieces> last_good_walls_;
   SimulationOptions opt_;
   std::unique_ptr<ProbeSet> probes_;
+  mutable std::vector<std::int32_t> slot_of_id_;  // index_of's cache: id -> index (may be stale)
 };
 
 }  // namespace dem

@@ -39,6 +39,11 @@ struct BlockPairs {
   bool rolling_history = false;
   std::size_t size() const { return i.size(); }
   void resize(std::size_t n);
+  // Every per-pair array (mr empty without rolling), for code that permutes whole entries.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(i), f(j), f(ft), f(cn), f(active), f(fn), f(force), f(mr);
+  }
 };
 
 struct WallContacts {
@@ -54,6 +59,11 @@ struct WallContacts {
   bool rolling_history = false;
   std::size_t size() const { return block.size(); }
   void resize(std::size_t n);
+  template <class F>
+  void for_each_array(F&& f) {  // every per-contact array (mr empty without rolling)
+    f(block), f(group), f(lo), f(hi), f(piece), f(ft), f(cn), f(active), f(fn), f(fx), f(fy);
+    f(tq), f(px), f(py), f(mr);
+  }
 };
 
 // For each block, the entries of the pairs it belongs to: (pair << 1) | (1 if block is j).

@@ -41,6 +41,11 @@ struct PolyPairs {
   std::size_t size() const { return i.size(); }
   void resize(std::size_t n);
   void move(std::size_t from, std::size_t to);
+  template <class F>
+  void for_each_array(F&& f) {  // every per-pair array
+    f(i), f(j), f(lc), f(ft), f(cn), f(active), f(fn), f(strain), f(mr), f(depth), f(force);
+    f(px), f(py), f(nx), f(ny);
+  }
 };
 
 // Feature codes of a polygon-wall contact.
@@ -62,6 +67,11 @@ struct PolyWallContacts {
   std::size_t size() const { return block.size(); }
   void resize(std::size_t n);
   void move(std::size_t from, std::size_t to);
+  template <class F>
+  void for_each_array(F&& f) {  // every per-contact array
+    f(block), f(group), f(feature), f(lo), f(hi), f(ft), f(cn), f(active), f(fn), f(strain);
+    f(depth), f(fx), f(fy), f(tq), f(px), f(py), f(nx), f(ny);
+  }
 };
 
 // For each block, its entries in PolyPairs ((pair << 1) | (1 if the block is j)) and the range

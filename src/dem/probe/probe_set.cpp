@@ -25,6 +25,7 @@ ProbeSet::ProbeSet(const ProbeSpecs& specs, const World& w) {
       continue;
     TrackProbe t;
     t.id = id;
+    t.slot = static_cast<std::size_t>(id);
     tracks.push_back(std::move(t));
   }
   has_front = specs.front;
@@ -59,16 +60,18 @@ void validate_probes(const Scene& sc) {
     throw SceneError("front: the percentile must be in [0, 1]", "percentile");
 }
 
-bool track_now(const World& w, int id, TrackSample& out) {
+bool track_now(const World& w, int id, TrackSample& out, std::size_t* slot) {
   const BlockArrays& B = w.s.blocks;
   const auto& ids = B.id;
-  std::size_t k = static_cast<std::size_t>(id);
   if (id < 0) return false;
+  std::size_t k = slot ? *slot : static_cast<std::size_t>(id);
+  if (k >= ids.size() || ids[k] != id) k = static_cast<std::size_t>(id);
   if (k >= ids.size() || ids[k] != id) {
     const auto it = std::find(ids.begin(), ids.end(), id);
     if (it == ids.end()) return false;
     k = static_cast<std::size_t>(it - ids.begin());
   }
+  if (slot) *slot = k;
   out = {w.s.time, B.x[k], B.y[k], B.vx[k], B.vy[k], B.angle[k], B.spin[k]};
   return true;
 }
@@ -84,7 +87,7 @@ void ProbeSet::sample(const World& w) {
   for (TrackProbe& t : tracks) {
     if (!t.present) continue;
     TrackSample s;
-    if (track_now(w, t.id, s))
+    if (track_now(w, t.id, s, &t.slot))
       t.samples.push_back(s);
     else
       t.present = false;

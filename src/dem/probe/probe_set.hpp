@@ -32,6 +32,7 @@ struct StationProbe {
 struct TrackProbe {
   int id = -1;
   bool present = true;  // false once the block has been removed
+  std::size_t slot = 0;  // its index at the last sample (a hint: indices change on re-ordering)
   std::vector<TrackSample> samples;
 };
 
@@ -60,8 +61,9 @@ struct Scene;
 // Throws SceneError (naming the key) for a probe that cannot be measured.
 void validate_probes(const Scene& sc);
 
-// A tracked block's state now (false when the block is not there).
-bool track_now(const World& w, int id, TrackSample& out);
+// A tracked block's state now (false when the block is not there). `slot`, when given, is a
+// hint of the block's index, tried first and updated (blocks move in memory when re-ordered).
+bool track_now(const World& w, int id, TrackSample& out, std::size_t* slot = nullptr);
 
 class ProbeStage final : public Stage {
  public:
