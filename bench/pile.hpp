@@ -52,11 +52,15 @@ inline dem::Scene pile_scene(int n, double width_factor = 1.0, double rmin = 0.8
 
 // The pile after settling under gravity with local damping (then removed): positions of a
 // dense, nearly static packing, as the benchmark's starting state.
-inline dem::Scene settled_pile(int n, double width_factor = 1.0, int max_settle_steps = 150000) {
-  dem::Scene s = pile_scene(n, width_factor);
+inline dem::Scene settled_pile(int n, double width_factor = 1.0, int max_settle_steps = 150000,
+                               double rmin = 0.8e-3, double rmax = 1.2e-3) {
+  dem::Scene s = pile_scene(n, width_factor, rmin, rmax);
   // Cached: settling a large pile takes longer than the benchmark itself.
   char cache[256];
-  std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g.bin", n, width_factor);
+  if (rmin == 0.8e-3 && rmax == 1.2e-3)
+    std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g.bin", n, width_factor);
+  else
+    std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g-r%g-%g.bin", n, width_factor, rmin, rmax);
   if (std::FILE* f = std::fopen(cache, "rb")) {
     std::vector<dem::Vec2> pos(s.blocks.size());
     const bool ok = std::fread(pos.data(), sizeof(dem::Vec2), pos.size(), f) == pos.size();

@@ -43,7 +43,7 @@ struct BlockPairs {
   // Every per-pair array (mr empty without rolling), for code that permutes whole entries.
   template <class F>
   void for_each_array(F&& f) {
-    f(i), f(j), f(ft), f(cn), f(active), f(fn), f(force), f(mr);
+    f(i), f(j), f(ft), f(cn), f(active), f(fn), f(mr);
   }
 };
 

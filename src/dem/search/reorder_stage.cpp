@@ -44,7 +44,6 @@ void remap(BlockPairs& P, const std::vector<std::int32_t>& where) {
     std::int32_t a = where[P.i[p]], b = where[P.j[p]];
     if (a > b) {
       std::swap(a, b);
-      P.force[p] = turned(P.force[p]);
       if (P.rolling_history) P.mr[p] = -P.mr[p];  // the rolling moment on i
     }
     P.i[p] = a, P.j[p] = b;
