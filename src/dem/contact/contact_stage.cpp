@@ -95,7 +95,7 @@ void ContactStage::run(World& w) {
   w.chunk_diss.assign(chunks, 0.0);
   w.chunk_contacts.assign(chunks, 0);
   auto* self = this;
-#pragma omp parallel for schedule(static) if (work > kParallelPairs)
+#pragma omp parallel for schedule(dynamic, 1) if (work > kParallelPairs)
   for (std::ptrdiff_t c = 0; c < chunks; ++c) {
     KernelEnergy e;
     const std::size_t uc = static_cast<std::size_t>(c);
