@@ -2,7 +2,7 @@
 // NBS search's memory must not grow with the domain's area; a long run-out).
 // Usage: bench_domain [N=40000] [steps=2000] [--csv FILE] [--png FILE]
 // The settled benchmark pile (bench/pile.hpp), cut into 10 upright slices spread evenly along a
-// floor 1, 10, 100 and 1,000 times as long as the pile is wide (the removal domain,
+// floor about 4 x (1, 10, 100 and 1,000) times as long as the pile is wide (the removal domain,
 // settings.domain, as long and 1,000 times as tall): the same discs, spanning ever wider
 // domains, as a long run-out's deposit does. Prints the engine's bytes (search, blocks,
 // contacts, walls), the time per particle-step, and the same for the full-grid search for
@@ -43,15 +43,17 @@ std::size_t wall_bytes(const dem::WallPieces& w) {
 Row measure(const dem::Scene& pile, double widen, dem::SearchMethod m, int steps) {
   dem::Scene s = pile;
   const double w = pile.walls[0].points[2].x, h = pile.walls[0].points[0].y;
-  // The left wall and a floor `widen` times as long; no right wall: the pile runs out. The pile
-  // is cut into 10 upright slices spread evenly along the floor (adjacent when widen = 1), so the
-  // discs span the whole domain, as a long run-out's deposit does.
-  s.walls[0].points = {{0, h}, {0, 0}, {w * widen, 0}};
+  // The left wall and a floor about 4 `widen` times as long as the pile is wide; no right wall: the
+  // pile runs out. The pile is cut into 10 upright slices spread evenly along the floor (three
+  // slices apart when widen = 1, so that they do not touch while timed), so the discs span the
+  // whole domain, as a long run-out's deposit does, and every width runs the same physics.
+  const double length = 4.0 * w * widen + 0.5 * w;  // the last slice does not reach the end
+  s.walls[0].points = {{0, h}, {0, 0}, {length, 0}};
   for (dem::BlockSpec& b : s.blocks) {
     const int slice = std::min(9, static_cast<int>(b.position.x / (0.1 * w)));
-    b.position.x += slice * 0.1 * w * (widen - 1.0);
+    b.position.x += slice * 0.1 * w * (4.0 * widen - 1.0);
   }
-  s.settings.domain = dem::Box{{-w, -h}, {w * widen, 1000.0 * h}};
+  s.settings.domain = dem::Box{{-w, -h}, {length, 1000.0 * h}};
   s.settings.search = m;
   dem::Simulation sim(std::move(s));
   sim.run(100);

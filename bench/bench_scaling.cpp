@@ -1,7 +1,7 @@
 // bench_scaling: particle-steps per second versus the number of discs (issue #8: within 20 %
 // from 10,000 to 1,000,000 discs), and bytes per disc.
 // Usage: bench_scaling [steps=600] [max_n=1000000] [threads=1] [--csv FILE] [--png FILE]
-//                      [--reorder K] [--shuffle]
+//                      [--reorder K] [--shuffle] [--min N]
 // Every pile is the same physical state: the settled 10,000-disc benchmark tile (bench/pile.hpp,
 // 100 x 100 discs) repeated side by side in one box, so a pile of N discs is N / 10,000 tiles
 // wide and 100 discs high (a pile 1,000 discs high would squeeze its bottom discs by 80 % of a
@@ -59,7 +59,7 @@ struct Row {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int steps = 600, max_n = 1000000, threads = 1, reorder = 0;
+  int steps = 600, max_n = 1000000, threads = 1, reorder = 0, min_n = 0;
   bool shuffle = false;
   std::string csv, png;
   int positional = 0;
@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
     else if (k == "--png" && a + 1 < argc) png = argv[++a];
     else if (k == "--reorder" && a + 1 < argc) reorder = std::atoi(argv[++a]);
     else if (k == "--shuffle") shuffle = true;
+    else if (k == "--min" && a + 1 < argc) min_n = std::atoi(argv[++a]);
     else if (positional == 0) steps = std::atoi(argv[a]), ++positional;
     else if (positional == 1) max_n = std::atoi(argv[a]), ++positional;
     else if (positional == 2) threads = std::atoi(argv[a]), ++positional;
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
   for (int tiles : {1, 4, 10, 25, 50, 100}) {
     const int n = tiles * 10000;
     if (n > max_n) break;
+    if (n < min_n) continue;
     dem::Scene s = tiled_pile(tile, tiles, shuffle);
     s.settings.reorder_every = reorder;
     dem::SimulationOptions opt;
@@ -92,14 +94,23 @@ int main(int argc, char** argv) {
     dem::Simulation sim(std::move(s), opt);
     sim.run(100);  // the seams between tiles settle; the first searches and allocations
     const auto searches0 = sim.searches();
+    std::vector<double> before;
+    for (const auto& st : sim.profile()) before.push_back(st.seconds);
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(steps);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    Row r{n, n * 1.0 * steps / secs, sim.memory_bytes() / static_cast<double>(n),
+        Row r{n, n * 1.0 * steps / secs, sim.memory_bytes() / static_cast<double>(n),
           sim.contact_count() / static_cast<double>(n), sim.searches() - searches0};
     rows.push_back(r);
-    std::printf("%9d %7d %9.3f %12.2f %9.3f %11.0f %11.3f\n", n, steps, secs, r.rate / 1e6, r.rate / rows[0].rate,
-                r.bytes_per_disc, r.contacts_per_disc);
+    const auto prof = sim.profile();
+    std::string stages;
+    for (std::size_t k = 0; k < prof.size(); ++k) {
+      char part[96];
+      std::snprintf(part, sizeof part, " %s %.1f%%", prof[k].name.c_str(), 100.0 * (prof[k].seconds - before[k]) / secs);
+      stages += part;
+    }
+    std::printf("%9d %7d %9.3f %12.2f %9.3f %11.0f %11.3f   stages:%s\n", n, steps, secs, r.rate / 1e6,
+                r.rate / rows[0].rate, r.bytes_per_disc, r.contacts_per_disc, stages.c_str());
   }
   if (!csv.empty()) {
     std::ofstream o(csv);

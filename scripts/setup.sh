@@ -5,6 +5,8 @@ PKGS=(build-essential cmake pkg-config
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   liblua5.4-dev libeigen3-dev catch2 libcli11-dev
   xvfb xauth imagemagick)
+# scripts/peers.sh also runs LAMMPS side by side (issue #8's benchmark).
+[ "${SAND_PEERS:-}" = "1" ] && PKGS+=(lammps)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -223,13 +223,17 @@ TEST_CASE("restart: spatial re-ordering and the reference searches continue bit-
     Simulation sim(reorder);
     const auto effects = sim.effects();
     REQUIRE(std::find(effects.begin(), effects.end(), "reorder") != effects.end());
-    sim.run(699);
+    const std::vector<std::int32_t> start = sim.blocks().id;  // the scene's order
+    sim.run(1);  // the first step re-orders too (a scene may list its blocks in any order)
+    CHECK(sim.blocks().id != start);
+    sim.run(698);
     const std::vector<std::int32_t> before = sim.blocks().id;
     sim.run(1);
     CHECK(sim.blocks().id != before);
-    std::vector<std::int32_t> sorted = sim.blocks().id;
-    std::sort(sorted.begin(), sorted.end());
-    CHECK(sorted == before);  // a permutation of the same ids
+    std::vector<std::int32_t> sorted = sim.blocks().id, was = before;
+    std::sort(sorted.begin(), sorted.end()), std::sort(was.begin(), was.end());
+    CHECK(sorted == was);  // a permutation of the same ids
+    CHECK(sorted == start);
   }
   for (const SearchMethod m : {SearchMethod::Grid, SearchMethod::AllPairs}) {
     INFO(to_string(m));

@@ -139,7 +139,8 @@ bool reorder_blocks(World& w) {
 }
 
 void ReorderStage::run(World& w) {
-  if (every_ > 0 && w.s.steps % every_ == 0) reorder_blocks(w);
+  // Also at a run's first step: a scene may list its blocks in any order.
+  if (every_ > 0 && (w.s.steps % every_ == 0 || w.s.steps == 1)) reorder_blocks(w);
 }
 
 }  // namespace dem
