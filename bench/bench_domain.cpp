@@ -34,7 +34,8 @@ struct Row {
 };
 
 std::size_t wall_bytes(const dem::WallPieces& w) {
-  std::size_t b = w.pieces.capacity() * sizeof(dem::WallPiece) + w.groups.capacity() * sizeof(w.groups[0]) +
+  std::size_t b = w.pieces.capacity() * sizeof(dem::WallPiece) +
+                  w.groups.capacity() * sizeof(w.groups[0]) +
                   w.corners.capacity() * sizeof(dem::WallCorner);
   for (const auto& l : w.wall_lines) b += l.capacity() * sizeof(dem::Vec2);
   return b;
@@ -64,9 +65,14 @@ Row measure(const dem::Scene& pile, double widen, dem::SearchMethod m, int steps
   const dem::World& world = sim.world();
   double xmax = 0.0;
   for (double x : sim.blocks().x) xmax = std::max(xmax, x);
-  Row r{widen, dem::to_string(m), static_cast<double>(sim.memory_bytes() + wall_bytes(world.walls)),
-        static_cast<double>(world.search->memory_bytes()), pile.blocks.size() * 1.0 * steps / secs, xmax / w,
-        bench::peak_rss_kb(), sim.searches() - searches0};
+  Row r{widen,
+        dem::to_string(m),
+        static_cast<double>(sim.memory_bytes() + wall_bytes(world.walls)),
+        static_cast<double>(world.search->memory_bytes()),
+        pile.blocks.size() * 1.0 * steps / secs,
+        xmax / w,
+        bench::peak_rss_kb(),
+        sim.searches() - searches0};
   return r;
 }
 
@@ -77,10 +83,14 @@ int main(int argc, char** argv) {
   std::string csv, png;
   for (int a = 1; a < argc; ++a) {
     const std::string k = argv[a];
-    if (k == "--csv" && a + 1 < argc) csv = argv[++a];
-    else if (k == "--png" && a + 1 < argc) png = argv[++a];
-    else if (positional == 0) n = std::atoi(argv[a]), ++positional;
-    else if (positional == 1) steps = std::atoi(argv[a]), ++positional;
+    if (k == "--csv" && a + 1 < argc)
+      csv = argv[++a];
+    else if (k == "--png" && a + 1 < argc)
+      png = argv[++a];
+    else if (positional == 0)
+      n = std::atoi(argv[a]), ++positional;
+    else if (positional == 1)
+      steps = std::atoi(argv[a]), ++positional;
     else {
       std::fprintf(stderr, "usage: bench_domain [N] [steps] [--csv F] [--png F]\n");
       return 2;
@@ -89,21 +99,21 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const dem::Scene pile = bench::settled_pile(n);
   std::vector<Row> rows;
-  std::printf("%8s %6s %14s %14s %12s %14s %9s\n", "floor", "search", "engine MB", "search MB", "M p-steps/s",
-              "front / width", "searches");
+  std::printf("%8s %6s %14s %14s %12s %14s %9s\n", "floor", "search", "engine MB", "search MB",
+              "M p-steps/s", "front / width", "searches");
   for (const dem::SearchMethod m : {dem::SearchMethod::Nbs, dem::SearchMethod::Grid})
     for (double widen : {1.0, 10.0, 100.0, 1000.0}) {
       const Row r = measure(pile, widen, m, steps);
       rows.push_back(r);
-      std::printf("%7.0fx %6s %14.3f %14.3f %12.2f %14.3f %9llu\n", widen, r.search.c_str(), r.bytes / 1e6,
-                  r.search_bytes / 1e6, r.rate / 1e6, r.extent, r.searches);
+      std::printf("%7.0fx %6s %14.3f %14.3f %12.2f %14.3f %9llu\n", widen, r.search.c_str(),
+                  r.bytes / 1e6, r.search_bytes / 1e6, r.rate / 1e6, r.extent, r.searches);
     }
   if (!csv.empty()) {
     std::ofstream o(csv);
     o << "floor_factor,search,engine_bytes,search_bytes,particle_steps_per_s,front_over_width\n";
     for (const Row& r : rows)
-      o << r.widen << ',' << r.search << ',' << r.bytes << ',' << r.search_bytes << ',' << r.rate << ',' << r.extent
-        << '\n';
+      o << r.widen << ',' << r.search << ',' << r.bytes << ',' << r.search_bytes << ',' << r.rate
+        << ',' << r.extent << '\n';
   }
 #ifdef SAND_BENCH_PLOTS
   if (!png.empty()) {
@@ -117,9 +127,11 @@ int main(int argc, char** argv) {
         if (r.search == name) s.x.push_back(r.widen), s.y.push_back(r.bytes / 1e6);
       series.push_back(s);
     }
-    acc::save_chart_png(png, {"Memory of 40,000 discs versus the length of the domain", "floor length / pile width",
-                              "engine memory (MB)", true, true},
-                        series);
+    acc::save_chart_png(
+        png,
+        {"Memory of 40,000 discs versus the length of the domain",
+         "domain length (multiples of the shortest)", "engine memory (MB)", true, true},
+        series);
   }
 #else
   if (!png.empty()) std::fprintf(stderr, "bench_domain: built without Qt Charts: no PNG\n");

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
       std::swap(s.blocks[k - 1], s.blocks[static_cast<std::size_t>(rng.next() % k)]);
   }
   s.settings.reorder_every = reorder;
-  s.settings.search = method == "grid" ? dem::SearchMethod::Grid
+  s.settings.search = method == "grid"        ? dem::SearchMethod::Grid
                       : method == "all_pairs" ? dem::SearchMethod::AllPairs
                                               : dem::SearchMethod::Nbs;
   if (const char* m = std::getenv("SAND_BENCH_MARGIN")) s.settings.margin = std::atof(m);
@@ -55,11 +55,13 @@ int main(int argc, char** argv) {
   sim.run(steps);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rate = static_cast<double>(n) * steps / secs;
-  std::printf("discs %d search %s threads %d steps %d: %.3f s, %.2f M particle-steps/s, "
-              "searches %llu, contacts %d, pairs %zu, KE %.4e J, peak RSS %ld kB, engine %zu B/disc\n",
-              n, method.c_str(), omp_get_max_threads(), steps, secs, rate / 1e6,
-              static_cast<unsigned long long>(sim.searches() - searches0), sim.contact_count(), sim.world().s.pairs.size(),
-              sim.energy().kinetic, bench::peak_rss_kb(), sim.memory_bytes() / static_cast<std::size_t>(n));
+  std::printf(
+      "discs %d search %s threads %d steps %d: %.3f s, %.2f M particle-steps/s, "
+      "searches %llu, contacts %d, pairs %zu, KE %.4e J, peak RSS %ld kB, engine %zu B/disc\n",
+      n, method.c_str(), omp_get_max_threads(), steps, secs, rate / 1e6,
+      static_cast<unsigned long long>(sim.searches() - searches0), sim.contact_count(),
+      sim.world().s.pairs.size(), sim.energy().kinetic, bench::peak_rss_kb(),
+      sim.memory_bytes() / static_cast<std::size_t>(n));
   const auto prof = sim.profile();
   std::printf("  stages:");
   for (std::size_t k = 0; k < prof.size(); ++k)

@@ -19,8 +19,8 @@ int main(int argc, char** argv) {
   const int steps = argc > 2 ? std::atoi(argv[2]) : 3000;
   const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  std::printf("%6s %10s %10s %12s %10s %12s %12s %9s %8s\n", "ratio", "r_min mm", "ns/p-step", "M p-steps/s",
-              "vs 1:1", "pairs/disc", "contacts/N", "searches", "B/disc");
+  std::printf("%6s %10s %10s %12s %10s %12s %12s %9s %8s\n", "ratio", "r_min mm", "ns/p-step",
+              "M p-steps/s", "vs 1:1", "pairs/disc", "contacts/N", "searches", "B/disc");
   double mono = 0.0;
   for (double ratio : {1.0, 2.0, 5.0}) {
     const double rmin = 2.0e-3 / (1.0 + ratio), rmax = ratio * rmin;
@@ -32,12 +32,15 @@ int main(int argc, char** argv) {
     const auto searches0 = sim.searches();
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(steps);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double ns = secs / (n * 1.0 * steps) * 1e9;
     if (ratio == 1.0) mono = ns;
-    std::printf("%6.0f %10.3f %10.1f %12.2f %10.2f %12.2f %12.2f %9llu %8zu\n", ratio, rmin * 1e3, ns, 1e3 / ns,
-                ns / mono, sim.world().s.pairs.size() / static_cast<double>(n), sim.contact_count() / static_cast<double>(n),
-                static_cast<unsigned long long>(sim.searches() - searches0), sim.memory_bytes() / static_cast<std::size_t>(n));
+    std::printf("%6.0f %10.3f %10.1f %12.2f %10.2f %12.2f %12.2f %9llu %8zu\n", ratio, rmin * 1e3,
+                ns, 1e3 / ns, ns / mono, sim.world().s.pairs.size() / static_cast<double>(n),
+                sim.contact_count() / static_cast<double>(n),
+                static_cast<unsigned long long>(sim.searches() - searches0),
+                sim.memory_bytes() / static_cast<std::size_t>(n));
   }
   return 0;
 }

@@ -65,24 +65,34 @@ int main(int argc, char** argv) {
   int positional = 0;
   for (int a = 1; a < argc; ++a) {
     const std::string k = argv[a];
-    if (k == "--csv" && a + 1 < argc) csv = argv[++a];
-    else if (k == "--png" && a + 1 < argc) png = argv[++a];
-    else if (k == "--reorder" && a + 1 < argc) reorder = std::atoi(argv[++a]);
-    else if (k == "--shuffle") shuffle = true;
-    else if (k == "--min" && a + 1 < argc) min_n = std::atoi(argv[++a]);
-    else if (positional == 0) steps = std::atoi(argv[a]), ++positional;
-    else if (positional == 1) max_n = std::atoi(argv[a]), ++positional;
-    else if (positional == 2) threads = std::atoi(argv[a]), ++positional;
+    if (k == "--csv" && a + 1 < argc)
+      csv = argv[++a];
+    else if (k == "--png" && a + 1 < argc)
+      png = argv[++a];
+    else if (k == "--reorder" && a + 1 < argc)
+      reorder = std::atoi(argv[++a]);
+    else if (k == "--shuffle")
+      shuffle = true;
+    else if (k == "--min" && a + 1 < argc)
+      min_n = std::atoi(argv[++a]);
+    else if (positional == 0)
+      steps = std::atoi(argv[a]), ++positional;
+    else if (positional == 1)
+      max_n = std::atoi(argv[a]), ++positional;
+    else if (positional == 2)
+      threads = std::atoi(argv[a]), ++positional;
     else {
-      std::fprintf(stderr, "usage: bench_scaling [steps] [max_n] [threads] [--csv F] [--png F] [--reorder K] [--shuffle]\n");
+      std::fprintf(stderr,
+                   "usage: bench_scaling [steps] [max_n] [threads] [--csv F] [--png F] [--reorder "
+                   "K] [--shuffle]\n");
       return 2;
     }
   }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const dem::Scene tile = bench::settled_pile(10000);
   std::vector<Row> rows;
-  std::printf("%9s %7s %9s %12s %9s %11s %11s\n", "discs", "steps", "seconds", "M p-steps/s", "vs 10k",
-              "B/disc", "contacts/N");
+  std::printf("%9s %7s %9s %12s %9s %11s %11s\n", "discs", "steps", "seconds", "M p-steps/s",
+              "vs 10k", "B/disc", "contacts/N");
   for (int tiles : {1, 4, 10, 25, 50, 100}) {
     const int n = tiles * 10000;
     if (n > max_n) break;
@@ -98,19 +108,22 @@ int main(int argc, char** argv) {
     for (const auto& st : sim.profile()) before.push_back(st.seconds);
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(steps);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        Row r{n, n * 1.0 * steps / secs, sim.memory_bytes() / static_cast<double>(n),
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    Row r{n, n * 1.0 * steps / secs, sim.memory_bytes() / static_cast<double>(n),
           sim.contact_count() / static_cast<double>(n), sim.searches() - searches0};
     rows.push_back(r);
     const auto prof = sim.profile();
     std::string stages;
     for (std::size_t k = 0; k < prof.size(); ++k) {
       char part[96];
-      std::snprintf(part, sizeof part, " %s %.1f%%", prof[k].name.c_str(), 100.0 * (prof[k].seconds - before[k]) / secs);
+      std::snprintf(part, sizeof part, " %s %.1f%%", prof[k].name.c_str(),
+                    100.0 * (prof[k].seconds - before[k]) / secs);
       stages += part;
     }
-    std::printf("%9d %7d %9.3f %12.2f %9.3f %11.0f %11.3f   stages:%s\n", n, steps, secs, r.rate / 1e6,
-                r.rate / rows[0].rate, r.bytes_per_disc, r.contacts_per_disc, stages.c_str());
+    std::printf("%9d %7d %9.3f %12.2f %9.3f %11.0f %11.3f   stages:%s\n", n, steps, secs,
+                r.rate / 1e6, r.rate / rows[0].rate, r.bytes_per_disc, r.contacts_per_disc,
+                stages.c_str());
   }
   if (!csv.empty()) {
     std::ofstream o(csv);
@@ -126,8 +139,9 @@ int main(int argc, char** argv) {
     QApplication app(qargc, argv);  // Qt Charts are widgets
     acc::Series s{"SAND, " + std::to_string(threads) + " thread(s)", {}, {}};
     for (const Row& r : rows) s.x.push_back(r.n), s.y.push_back(r.rate / 1e6);
-    acc::save_chart_png(png, {"Throughput versus pile size (settled pile, 100 discs high)", "discs",
-                              "million particle-steps per second", true, false},
+    acc::save_chart_png(png,
+                        {"Throughput versus pile size (settled pile, 100 discs high)", "discs",
+                         "million particle-steps per second", true, false},
                         {s});
   }
 #else

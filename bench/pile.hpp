@@ -60,7 +60,8 @@ inline dem::Scene settled_pile(int n, double width_factor = 1.0, int max_settle_
   if (rmin == 0.8e-3 && rmax == 1.2e-3)
     std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g.bin", n, width_factor);
   else
-    std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g-r%g-%g.bin", n, width_factor, rmin, rmax);
+    std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g-r%g-%g.bin", n, width_factor, rmin,
+                  rmax);
   if (std::FILE* f = std::fopen(cache, "rb")) {
     std::vector<dem::Vec2> pos(s.blocks.size());
     const bool ok = std::fread(pos.data(), sizeof(dem::Vec2), pos.size(), f) == pos.size();
@@ -80,7 +81,8 @@ inline dem::Scene settled_pile(int n, double width_factor = 1.0, int max_settle_
     sim.run(5000);
     done += 5000;
   }
-  std::fprintf(stderr, "settled %d discs with local damping in %d steps: KE %.3e J\n", n, done, sim.energy().kinetic);
+  std::fprintf(stderr, "settled %d discs with local damping in %d steps: KE %.3e J\n", n, done,
+               sim.energy().kinetic);
   const dem::BlockArrays& B = sim.blocks();
   for (std::size_t k = 0; k < B.size(); ++k) s.blocks[B.id[k]].position = {B.x[k], B.y[k]};
   if (std::FILE* f = std::fopen(cache, "wb")) {

@@ -1,8 +1,8 @@
 // Determinism: the same scene gives bit-identical states (a state hash), whatever the number
 // of threads, the search margin or the search method.
-#include <catch2/catch.hpp>
-
 #include <omp.h>
+
+#include <catch2/catch.hpp>
 
 #include "helpers.hpp"
 
@@ -21,7 +21,8 @@ Scene pile(SearchMethod search, double margin) {
     return static_cast<double>(st >> 11) * 0x1.0p-53;
   };
   for (int i = 0; i < 60; ++i)
-    for (int j = 0; j < 40; ++j) test::disc(s, 0.004 + i * 0.0048, 0.004 + j * 0.0048, 0.0016 + 0.0007 * u());
+    for (int j = 0; j < 40; ++j)
+      test::disc(s, 0.004 + i * 0.0048, 0.004 + j * 0.0048, 0.0016 + 0.0007 * u());
   return s;
 }
 std::uint64_t hash_after(Scene s, int threads, int steps) {
@@ -37,8 +38,12 @@ TEST_CASE("the same scene gives bit-identical states", "[determinism]") {
   const auto a = hash_after(pile(SearchMethod::Nbs, 0.0004), 1, 3000);
   const auto b = hash_after(pile(SearchMethod::Nbs, 0.0004), 1, 3000);
   CHECK(a == b);
-  SECTION("1 and 2 threads") { CHECK(hash_after(pile(SearchMethod::Nbs, 0.0004), 2, 3000) == a); }
-  SECTION("another margin") { CHECK(hash_after(pile(SearchMethod::Nbs, 0.0011), 1, 3000) == a); }
+  SECTION("1 and 2 threads") {
+    CHECK(hash_after(pile(SearchMethod::Nbs, 0.0004), 2, 3000) == a);
+  }
+  SECTION("another margin") {
+    CHECK(hash_after(pile(SearchMethod::Nbs, 0.0011), 1, 3000) == a);
+  }
   SECTION("grid and all-pairs search") {
     CHECK(hash_after(pile(SearchMethod::Grid, 0.0004), 1, 3000) == a);
     CHECK(hash_after(pile(SearchMethod::AllPairs, 0.0004), 1, 1000) ==
@@ -66,8 +71,8 @@ Scene big_pile(bool effects) {
   };
   for (int j = 0; j < rows; ++j)
     for (int i = 0; i < cols; ++i)
-      test::disc(s, 0.0015 + i * pitch + 0.0005 * (j % 2), 0.0012 + j * pitch * 0.87, 0.00085 + 0.0003 * u(),
-                 {0.05 * (u() - 0.5), 0.05 * (u() - 0.5)});
+      test::disc(s, 0.0015 + i * pitch + 0.0005 * (j % 2), 0.0012 + j * pitch * 0.87,
+                 0.00085 + 0.0003 * u(), {0.05 * (u() - 0.5), 0.05 * (u() - 0.5)});
   if (effects) {
     for (int i = 0; i < 40; ++i) {  // squares dropped on top
       BlockSpec b;

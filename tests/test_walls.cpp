@@ -13,7 +13,8 @@ Simulation at_rest(Scene s) {
 }
 }  // namespace
 
-TEST_CASE("a disc on a polyline's convex vertex gets one contact with force kn * overlap", "[walls]") {
+TEST_CASE("a disc on a polyline's convex vertex gets one contact with force kn * overlap",
+          "[walls]") {
   Scene s;
   s.add_material(test::material(2500, 1e5));
   test::polyline(s, {{-1, 0}, {0, 0.2}, {1, 0}});  // a peak with a sharp (> 30 deg) joint
@@ -25,7 +26,8 @@ TEST_CASE("a disc on a polyline's convex vertex gets one contact with force kn *
   CHECK(c[0].fn == Approx(1e5 * overlap).epsilon(1e-9));
 }
 
-TEST_CASE("a smooth joint (10 degrees) acts as one wall for a disc touching both pieces", "[walls]") {
+TEST_CASE("a smooth joint (10 degrees) acts as one wall for a disc touching both pieces",
+          "[walls]") {
   Scene s;
   s.add_material(test::material(2500, 1e5));
   const double a = 10 * kPi / 180;
@@ -66,13 +68,15 @@ TEST_CASE("a disc rolling across a smooth polyline joint keeps one contact", "[w
   CHECK(max_contacts == 1);
 }
 
-TEST_CASE("a long horizontal floor stays one piece; discs roll on it as on a short one", "[walls]") {
+TEST_CASE("a long horizontal floor stays one piece; discs roll on it as on a short one",
+          "[walls]") {
   // A run-out floor 2 km long (1 mm discs): one piece, not one per search cell of its length.
   auto roll = [](double half_length, std::size_t* pieces) {
     Scene s;
     s.add_material(test::material(2500, 1e5, 0.5, 0.5));
     test::segment(s, {-half_length, 0}, {half_length, 0});
-    for (int k = 0; k < 20; ++k) test::disc(s, 0.003 * k, 0.001 + 1e-5 * k, 0.001, {0.2, -0.01 * k});
+    for (int k = 0; k < 20; ++k)
+      test::disc(s, 0.003 * k, 0.001 + 1e-5 * k, 0.001, {0.2, -0.01 * k});
     Simulation sim(std::move(s));
     *pieces = sim.walls().pieces.size();
     sim.run(3000);

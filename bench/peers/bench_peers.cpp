@@ -63,8 +63,10 @@ Params params_of(const dem::Scene& s) {
 void write_lammps(const dem::Scene& s, const Params& p, const std::string& dir) {
   std::ofstream d(dir + "/pile.data");
   d.precision(17);
-  d << "LAMMPS data file: SAND benchmark pile (bench/peers)\n\n" << s.blocks.size() << " atoms\n1 atom types\n\n";
-  d << "0 " << p.width << " xlo xhi\n0 " << 2.0 * p.height << " ylo yhi\n-0.0005 0.0005 zlo zhi\n\n";
+  d << "LAMMPS data file: SAND benchmark pile (bench/peers)\n\n"
+    << s.blocks.size() << " atoms\n1 atom types\n\n";
+  d << "0 " << p.width << " xlo xhi\n0 " << 2.0 * p.height
+    << " ylo yhi\n-0.0005 0.0005 zlo zhi\n\n";
   d << "Atoms # sphere\n\n";
   // LAMMPS's read_data takes a density and makes the mass 4/3 pi r^3 density (also in 2d): the
   // per-atom density that gives SAND's disc mass rho pi r^2 t.
@@ -74,7 +76,8 @@ void write_lammps(const dem::Scene& s, const Params& p, const std::string& dir) 
     const double r = b.radius;
     const double mass = rho * dem::kPi * r * r * t;
     const double dens = mass / (4.0 / 3.0 * dem::kPi * r * r * r);
-    d << k + 1 << " 1 " << 2.0 * r << ' ' << dens << ' ' << b.position.x << ' ' << b.position.y << " 0\n";
+    d << k + 1 << " 1 " << 2.0 * r << ' ' << dens << ' ' << b.position.x << ' ' << b.position.y
+      << " 0\n";
   }
   std::ofstream in(dir + "/in.pile");
   in.precision(17);
@@ -82,29 +85,33 @@ void write_lammps(const dem::Scene& s, const Params& p, const std::string& dir) 
         "#   lmp -in in.pile -var skin 2e-4 -var steps 10000\n"
         "units si\ndimension 2\natom_style sphere\nboundary f f p\ncomm_modify vel yes\n"
         "read_data pile.data\n";
-  in << "pair_style gran/hooke/history " << p.kn << ' ' << p.kt << ' ' << p.gamma_pair << " 0.0 " << p.friction
-     << " 0 limit_damping\npair_coeff * *\n";
+  in << "pair_style gran/hooke/history " << p.kn << ' ' << p.kt << ' ' << p.gamma_pair << " 0.0 "
+     << p.friction << " 0 limit_damping\npair_coeff * *\n";
   in << "neighbor ${skin} bin\nneigh_modify delay 0 every 1 check yes\n";
   in << "timestep " << p.dt << "\n";
-  in << "fix integrate all nve/sphere disc\nfix plane all enforce2d\nfix weight all gravity 9.81 vector 0 -1 0\n";
-  in << "fix sides all wall/gran hooke/history " << p.kn << ' ' << p.kt << ' ' << p.gamma_wall << " 0.0 "
-     << p.friction << " 0 xplane 0 " << p.width << "\n";
-  in << "fix floor all wall/gran hooke/history " << p.kn << ' ' << p.kt << ' ' << p.gamma_wall << " 0.0 "
-     << p.friction << " 0 yplane 0 NULL\n";
+  in << "fix integrate all nve/sphere disc\nfix plane all enforce2d\nfix weight all gravity 9.81 "
+        "vector 0 -1 0\n";
+  in << "fix sides all wall/gran hooke/history " << p.kn << ' ' << p.kt << ' ' << p.gamma_wall
+     << " 0.0 " << p.friction << " 0 xplane 0 " << p.width << "\n";
+  in << "fix floor all wall/gran hooke/history " << p.kn << ' ' << p.kt << ' ' << p.gamma_wall
+     << " 0.0 " << p.friction << " 0 yplane 0 NULL\n";
   in << "compute touching all contact/atom\ncompute contacts all reduce sum c_touching\n";
-  in << "thermo_style custom step ke c_contacts\nthermo ${steps}\nthermo_modify norm no\nrun ${steps}\n";
+  in << "thermo_style custom step ke c_contacts\nthermo ${steps}\nthermo_modify norm no\nrun "
+        "${steps}\n";
 }
 
 // Runs lmp in `dir`; reads the loop time and the last thermo line (step, ke, 2 x contacts).
 Result run_lammps(const std::string& dir, double skin, int steps) {
   Result r;
   char cmd[1024];
-  std::snprintf(cmd, sizeof cmd,
-                "cd '%s' && OMP_NUM_THREADS=1 lmp -in in.pile -var skin %.6g -var steps %d -log log.lammps "
-                "-screen none > lmp.out 2>&1",
-                dir.c_str(), skin, steps);
+  std::snprintf(
+      cmd, sizeof cmd,
+      "cd '%s' && OMP_NUM_THREADS=1 lmp -in in.pile -var skin %.6g -var steps %d -log log.lammps "
+      "-screen none > lmp.out 2>&1",
+      dir.c_str(), skin, steps);
   if (std::system(cmd) != 0) {
-    std::fprintf(stderr, "lmp failed: see %s/log.lammps and %s/lmp.out\n", dir.c_str(), dir.c_str());
+    std::fprintf(stderr, "lmp failed: see %s/log.lammps and %s/lmp.out\n", dir.c_str(),
+                 dir.c_str());
     return r;
   }
   std::ifstream log(dir + "/log.lammps");
@@ -123,7 +130,8 @@ Result run_lammps(const std::string& dir, double skin, int steps) {
     if (thermo) {
       long step = 0;
       double ke = 0.0, twice = 0.0;
-      if (std::sscanf(line.c_str(), "%ld %lf %lf", &step, &ke, &twice) == 3) r.kinetic = ke, r.contacts = std::lround(twice / 2);
+      if (std::sscanf(line.c_str(), "%ld %lf %lf", &step, &ke, &twice) == 3)
+        r.kinetic = ke, r.contacts = std::lround(twice / 2);
     }
   }
   return r;
@@ -138,7 +146,8 @@ Result run_sand(const dem::Scene& s, int steps, int threads) {
   Result r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const dem::BlockArrays& B = sim.blocks();
-  for (std::size_t k = 0; k < B.size(); ++k) r.kinetic += 0.5 * B.mass[k] * (B.vx[k] * B.vx[k] + B.vy[k] * B.vy[k]);
+  for (std::size_t k = 0; k < B.size(); ++k)
+    r.kinetic += 0.5 * B.mass[k] * (B.vx[k] * B.vx[k] + B.vy[k] * B.vy[k]);
   const dem::BlockPairs& P = sim.world().s.pairs;
   for (std::size_t p = 0; p < P.size(); ++p) {
     const int i = P.i[p], j = P.j[p];
@@ -174,15 +183,24 @@ int main(int argc, char** argv) {
       }
       return argv[++a];
     };
-    if (k == "--dir") dir = next();
-    else if (k == "--skins") skins = parse_list(next());
-    else if (k == "--sweep-steps") sweep_steps = std::atoi(next());
-    else if (k == "--threads") threads = std::atoi(next());
-    else if (k == "--no-lammps") lammps = false;
-    else if (positional == 0) n = std::atoi(argv[a]), ++positional;
-    else if (positional == 1) steps = std::atoi(argv[a]), ++positional;
+    if (k == "--dir")
+      dir = next();
+    else if (k == "--skins")
+      skins = parse_list(next());
+    else if (k == "--sweep-steps")
+      sweep_steps = std::atoi(next());
+    else if (k == "--threads")
+      threads = std::atoi(next());
+    else if (k == "--no-lammps")
+      lammps = false;
+    else if (positional == 0)
+      n = std::atoi(argv[a]), ++positional;
+    else if (positional == 1)
+      steps = std::atoi(argv[a]), ++positional;
     else {
-      std::fprintf(stderr, "usage: bench_peers [N] [steps] [--dir D] [--skins a,b] [--sweep-steps K] [--threads T] [--no-lammps]\n");
+      std::fprintf(stderr,
+                   "usage: bench_peers [N] [steps] [--dir D] [--skins a,b] [--sweep-steps K] "
+                   "[--threads T] [--no-lammps]\n");
       return 2;
     }
   }
@@ -191,8 +209,8 @@ int main(int argc, char** argv) {
   const Params p = params_of(scene);
   std::filesystem::create_directories(dir);
   write_lammps(scene, p, dir);
-  std::printf("pile: %d discs, dt %.4g s, kn %.3g N/m, %d steps; LAMMPS input in %s/in.pile\n", n, p.dt, p.kn, steps,
-              dir.c_str());
+  std::printf("pile: %d discs, dt %.4g s, kn %.3g N/m, %d steps; LAMMPS input in %s/in.pile\n", n,
+              p.dt, p.kn, steps, dir.c_str());
   Result lmp;
   double best_skin = 0.0;
   if (lammps && std::system("command -v lmp > /dev/null 2>&1") == 0) {
@@ -200,8 +218,8 @@ int main(int argc, char** argv) {
     for (double skin : skins) {
       const Result r = run_lammps(dir, skin, sweep_steps);
       if (!r.ok) continue;
-      std::printf("  LAMMPS skin %.3g m: %.2f M particle-steps/s (%d steps)\n", skin, n * 1.0 * sweep_steps / r.seconds / 1e6,
-                  sweep_steps);
+      std::printf("  LAMMPS skin %.3g m: %.2f M particle-steps/s (%d steps)\n", skin,
+                  n * 1.0 * sweep_steps / r.seconds / 1e6, sweep_steps);
       if (r.seconds < best) best = r.seconds, best_skin = skin;
     }
     if (best_skin > 0.0) lmp = run_lammps(dir, best_skin, steps);
@@ -210,17 +228,21 @@ int main(int argc, char** argv) {
   }
   const Result sand = run_sand(scene, steps, threads);
   const double sand_rate = n * 1.0 * steps / sand.seconds;
-  std::printf("%-28s %12s %14s %16s %10s\n", "code", "seconds", "M p-steps/s", "KE (J)", "contacts");
+  std::printf("%-28s %12s %14s %16s %10s\n", "code", "seconds", "M p-steps/s", "KE (J)",
+              "contacts");
   if (lmp.ok) {
     const double lmp_rate = n * 1.0 * steps / lmp.seconds;
     char name[64];
     std::snprintf(name, sizeof name, "LAMMPS (skin %.3g m)", best_skin);
-    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", name, lmp.seconds, lmp_rate / 1e6, lmp.kinetic, lmp.contacts);
-    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", ("SAND (" + std::to_string(threads) + " thread)").c_str(),
-                sand.seconds, sand_rate / 1e6, sand.kinetic, sand.contacts);
+    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", name, lmp.seconds, lmp_rate / 1e6,
+                lmp.kinetic, lmp.contacts);
+    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n",
+                ("SAND (" + std::to_string(threads) + " thread)").c_str(), sand.seconds,
+                sand_rate / 1e6, sand.kinetic, sand.contacts);
     std::printf("ratio SAND / LAMMPS: %.2f\n", sand_rate / lmp_rate);
   } else {
-    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", "SAND", sand.seconds, sand_rate / 1e6, sand.kinetic, sand.contacts);
+    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", "SAND", sand.seconds, sand_rate / 1e6,
+                sand.kinetic, sand.contacts);
   }
   return 0;
 }

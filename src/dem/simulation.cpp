@@ -126,8 +126,10 @@ double dense_packing_critical_polygons(const World& w) {
       const double edge = mean_edge_length(S.vertices(B.shape[k]), nv);
       const double ratio = 2.0 * B.radius[k] / edge;
       const double kp = kn * std::max(1.0, 1.5 * ratio * ratio);
-      const double kr = w.friction ? kn * edge * edge / 12.0 : 0.0;  // an area pair's rocking spring
-      wk = std::max(6, nv) * ((kp + (w.friction ? kt : 0.0)) * 2.0 * (im + rot) + kr * 2.0 * B.inv_inertia[k]);
+      const double kr =
+          w.friction ? kn * edge * edge / 12.0 : 0.0;  // an area pair's rocking spring
+      wk = std::max(6, nv) *
+           ((kp + (w.friction ? kt : 0.0)) * 2.0 * (im + rot) + kr * 2.0 * B.inv_inertia[k]);
     }
     w2 = std::max(w2, wk);
   }
@@ -140,7 +142,8 @@ double dense_packing_critical_polygons(const World& w) {
 
 }  // namespace
 
-Simulation::Simulation(Scene scene, SimulationOptions opt) : Simulation(std::move(scene), nullptr, opt) {}
+Simulation::Simulation(Scene scene, SimulationOptions opt)
+    : Simulation(std::move(scene), nullptr, opt) {}
 
 Simulation::Simulation(Scene scene, State* restored, SimulationOptions opt)
     : w_(std::make_unique<World>()), opt_(opt) {
@@ -158,11 +161,14 @@ void Simulation::build(State* restored) {
   sc.validate();
   if (opt_.threads > 0) omp_set_num_threads(opt_.threads);
   w.threads = omp_get_max_threads();
-  if (restored) w.s = std::move(*restored);
-  else fill_blocks(sc, w.s);
+  if (restored)
+    w.s = std::move(*restored);
+  else
+    fill_blocks(sc, w.s);
   const BlockArrays& B = w.s.blocks;
-  w.polygons = std::any_of(B.kind.begin(), B.kind.end(),
-                           [](std::uint8_t k) { return k == static_cast<std::uint8_t>(BlockKind::Polygon); });
+  w.polygons = std::any_of(B.kind.begin(), B.kind.end(), [](std::uint8_t k) {
+    return k == static_cast<std::uint8_t>(BlockKind::Polygon);
+  });
   w.r_max = 0.0, w.r_min = std::numeric_limits<double>::infinity();
   for (double r : B.radius) w.r_max = std::max(w.r_max, r), w.r_min = std::min(w.r_min, r);
   if (B.size() == 0) w.r_max = w.r_min = 0.01;
@@ -199,26 +205,32 @@ void Simulation::build(State* restored) {
   } else {
     for (std::size_t id = 0; id < sc.walls.size(); ++id) {
       const Vec2 off = w.s.wall_offset[id];
-      if (moving) place_wall(w.walls, rest_walls, static_cast<int>(id), off);
-      else if (off.x != 0.0 || off.y != 0.0) translate_wall(w.walls, static_cast<int>(id), off);
+      if (moving)
+        place_wall(w.walls, rest_walls, static_cast<int>(id), off);
+      else if (off.x != 0.0 || off.y != 0.0)
+        translate_wall(w.walls, static_cast<int>(id), off);
     }
   }
   for (std::size_t id = 0; id < sc.walls.size(); ++id) w.walls.wall_alive[id] = w.s.wall_alive[id];
   if (restored) {  // contact entries must refer to the walls as compiled now
     const PolyWallContacts& C = w.s.poly_walls;
-    const int ng = static_cast<int>(w.walls.groups.size()), np = static_cast<int>(w.walls.pieces.size());
+    const int ng = static_cast<int>(w.walls.groups.size()),
+              np = static_cast<int>(w.walls.pieces.size());
     const int nc = static_cast<int>(w.walls.corners.size());
     for (std::size_t k = 0; k < C.size(); ++k)
       if (C.group[k] < 0 || C.group[k] >= ng || C.lo[k] < 0 || C.hi[k] < C.lo[k] || C.hi[k] >= np ||
           (C.feature[k] >= kCornerFeature && C.feature[k] - kCornerFeature >= nc))
-        throw SceneError("checkpoint: a polygon-wall contact does not match the walls", "checkpoint");
+        throw SceneError("checkpoint: a polygon-wall contact does not match the walls",
+                         "checkpoint");
     const WallContacts& D = w.s.wall_contacts;  // disc-wall contacts: sorted by (block, group)
     const auto nb = static_cast<std::int32_t>(w.s.blocks.size());
     for (std::size_t k = 0; k < D.size(); ++k)
-      if (D.block[k] < 0 || D.block[k] >= nb || D.group[k] < 0 || D.group[k] >= ng || D.piece[k] < -1 ||
-          D.piece[k] >= np ||
-          (k > 0 && (D.block[k - 1] > D.block[k] || (D.block[k - 1] == D.block[k] && D.group[k - 1] >= D.group[k]))))
-        throw SceneError("checkpoint: a wall contact does not match the walls or the blocks", "checkpoint");
+      if (D.block[k] < 0 || D.block[k] >= nb || D.group[k] < 0 || D.group[k] >= ng ||
+          D.piece[k] < -1 || D.piece[k] >= np ||
+          (k > 0 && (D.block[k - 1] > D.block[k] ||
+                     (D.block[k - 1] == D.block[k] && D.group[k - 1] >= D.group[k]))))
+        throw SceneError("checkpoint: a wall contact does not match the walls or the blocks",
+                         "checkpoint");
   }
   w.search = make_search(sc.settings.search);
   run_search(w);
@@ -230,8 +242,8 @@ void Simulation::build(State* restored) {
   } else if (sc.settings.dt > 0.0) {
     if (sc.settings.dt > w.critical_dt) {
       char msg[200];
-      std::snprintf(msg, sizeof msg, "dt = %.4g s is above the critical time step %.4g s", sc.settings.dt,
-                    w.critical_dt);
+      std::snprintf(msg, sizeof msg, "dt = %.4g s is above the critical time step %.4g s",
+                    sc.settings.dt, w.critical_dt);
       throw SceneError(msg, "dt");
     }
     w.dt = sc.settings.dt;
@@ -255,7 +267,8 @@ void Simulation::build(State* restored) {
   stages_.push_back(std::make_unique<ForceStage>(w));
   if (sc.fluid && sc.fluid->density > 0.0) stages_.push_back(std::make_unique<FluidStage>(w));
   switch (sc.settings.damping) {
-    case DampingKind::None: break;
+    case DampingKind::None:
+      break;
     case DampingKind::Local:
       if (sc.settings.damping_value > 0.0)
         stages_.push_back(std::make_unique<LocalDamping>(sc.settings.damping_value));
@@ -312,9 +325,10 @@ void Simulation::step() {
   }
   if (!w.warned_dt && w.dt > w.current_critical_dt) {
     w.warned_dt = true;
-    std::fprintf(stderr,
-                 "warning: at step %llu the contacts make the critical step %.3g s, below dt = %.3g s\n",
-                 static_cast<unsigned long long>(w.s.steps), w.current_critical_dt, w.dt);
+    std::fprintf(
+        stderr,
+        "warning: at step %llu the contacts make the critical step %.3g s, below dt = %.3g s\n",
+        static_cast<unsigned long long>(w.s.steps), w.current_critical_dt, w.dt);
   }
 }
 
@@ -338,9 +352,10 @@ void Simulation::guard() {
       if (!(v2 <= best)) best = v2, worst = k;
     }
     char msg[256];
-    std::snprintf(msg, sizeof msg,
-                  "runaway energy: the energy balance is off by %.3g J (%.0f%% of the energy in play)",
-                  drift, 100.0 * drift / std::max(scale, 1e-300));
+    std::snprintf(
+        msg, sizeof msg,
+        "runaway energy: the energy balance is off by %.3g J (%.0f%% of the energy in play)", drift,
+        100.0 * drift / std::max(scale, 1e-300));
     throw UnstableError(w.s.steps, B.size() ? B.id[worst] : -1, msg);
   }
   *last_good_ = w.s;
@@ -355,16 +370,36 @@ std::uint64_t Simulation::run(std::uint64_t n, const std::function<bool()>& afte
   return n;
 }
 
-double Simulation::time() const { return w_->s.time; }
-std::uint64_t Simulation::steps() const { return w_->s.steps; }
-double Simulation::dt() const { return w_->dt; }
-double Simulation::critical_dt() const { return w_->critical_dt; }
-double Simulation::current_critical_dt() const { return w_->current_critical_dt; }
-double Simulation::margin() const { return w_->margin; }
-std::uint64_t Simulation::searches() const { return w_->searches; }
-const Scene& Simulation::scene() const { return w_->scene; }
-const BlockArrays& Simulation::blocks() const { return w_->s.blocks; }
-const WallPieces& Simulation::walls() const { return w_->walls; }
+double Simulation::time() const {
+  return w_->s.time;
+}
+std::uint64_t Simulation::steps() const {
+  return w_->s.steps;
+}
+double Simulation::dt() const {
+  return w_->dt;
+}
+double Simulation::critical_dt() const {
+  return w_->critical_dt;
+}
+double Simulation::current_critical_dt() const {
+  return w_->current_critical_dt;
+}
+double Simulation::margin() const {
+  return w_->margin;
+}
+std::uint64_t Simulation::searches() const {
+  return w_->searches;
+}
+const Scene& Simulation::scene() const {
+  return w_->scene;
+}
+const BlockArrays& Simulation::blocks() const {
+  return w_->s.blocks;
+}
+const WallPieces& Simulation::walls() const {
+  return w_->walls;
+}
 std::vector<std::vector<Vec2>> Simulation::polygon_outlines() const {
   const BlockArrays& B = w_->s.blocks;
   const ShapeStore& S = w_->s.shapes;
@@ -381,9 +416,15 @@ std::vector<std::vector<Vec2>> Simulation::polygon_outlines() const {
 bool Simulation::wall_alive(int id) const {
   return id >= 0 && id < static_cast<int>(w_->s.wall_alive.size()) && w_->s.wall_alive[id];
 }
-World& Simulation::world() { return *w_; }
-const World& Simulation::world() const { return *w_; }
-const State& Simulation::last_good() const { return *last_good_; }
+World& Simulation::world() {
+  return *w_;
+}
+const World& Simulation::world() const {
+  return *w_;
+}
+const State& Simulation::last_good() const {
+  return *last_good_;
+}
 
 int Simulation::index_of(int id) const {
   const auto& ids = w_->s.blocks.id;
@@ -406,9 +447,15 @@ int Simulation::index_of(int id) const {
   return static_cast<std::size_t>(id) < slot.size() ? slot[id] : -1;
 }
 
-Energy Simulation::energy() const { return compute_energy(*w_); }
-int Simulation::contact_count() const { return count_contacts(*w_); }
-double Simulation::max_overlap_ratio() const { return dem::max_overlap_ratio(*w_); }
+Energy Simulation::energy() const {
+  return compute_energy(*w_);
+}
+int Simulation::contact_count() const {
+  return count_contacts(*w_);
+}
+double Simulation::max_overlap_ratio() const {
+  return dem::max_overlap_ratio(*w_);
+}
 
 std::vector<ContactInfo> Simulation::contacts() const {
   const World& w = *w_;
@@ -467,11 +514,14 @@ std::vector<std::string> Simulation::effects() const {
   return out;
 }
 
-const ProbeSet* Simulation::probes() const { return probes_.get(); }
+const ProbeSet* Simulation::probes() const {
+  return probes_.get();
+}
 
 std::vector<StageProfile> Simulation::profile() const {
   std::vector<StageProfile> out;
-  for (const auto& st : stages_) out.push_back({st->name(), st->category(), st->seconds, st->calls});
+  for (const auto& st : stages_)
+    out.push_back({st->name(), st->category(), st->seconds, st->calls});
   return out;
 }
 
@@ -483,7 +533,9 @@ struct Fnv {
     for (std::size_t k = 0; k < n; ++k) h = (h ^ c[k]) * 1099511628211ull;
   }
   template <class T>
-  void vec(const std::vector<T>& v) { bytes(v.data(), v.size() * sizeof(T)); }
+  void vec(const std::vector<T>& v) {
+    bytes(v.data(), v.size() * sizeof(T));
+  }
 };
 }  // namespace
 
@@ -522,20 +574,25 @@ std::uint64_t Simulation::state_hash() const {
 std::size_t Simulation::memory_bytes() const {
   const World& w = *w_;
   std::size_t bytes = 0;
-  const_cast<BlockArrays&>(w.s.blocks).for_each_array([&](auto& a) { bytes += a.capacity() * sizeof(a[0]); });
+  const_cast<BlockArrays&>(w.s.blocks).for_each_array([&](auto& a) {
+    bytes += a.capacity() * sizeof(a[0]);
+  });
   const BlockPairs& P = w.s.pairs;
   bytes += P.i.capacity() * (4 + 4 + 8 * 3 + 1) + P.mr.capacity() * 8;
   bytes += w.hot.capacity() * sizeof(HotBlock);
   bytes += w.s.wall_contacts.block.capacity() * (5 * 4 + 10 * 8 + 1);
   bytes += w.incidence.wall_offset.capacity() * 4;
-  bytes += w.pair_sums.capacity() * sizeof(BlockForce) + w.pair_chunk.capacity() * sizeof(std::size_t);
+  bytes +=
+      w.pair_sums.capacity() * sizeof(BlockForce) + w.pair_chunk.capacity() * sizeof(std::size_t);
   for (const auto& f : w.foreign) bytes += f.capacity() * sizeof(ForeignForce);
   bytes += (w.candidates.block_pairs.capacity() + w.candidates.wall_pairs.capacity()) * 8;
-  bytes += w.s.poly_pairs.i.capacity() * (4 + 4 + 8 * 13 + 1) + w.s.poly_walls.block.capacity() * (5 * 4 + 13 * 8 + 1);
+  bytes += w.s.poly_pairs.i.capacity() * (4 + 4 + 8 * 13 + 1) +
+           w.s.poly_walls.block.capacity() * (5 * 4 + 13 * 8 + 1);
   bytes += w.s.shapes.local.capacity() * sizeof(Vec2) + w.s.shapes.offset.capacity() * 4;
   bytes += w.poly_world.capacity() * sizeof(Vec2);
   bytes += (w.poly_incidence.offset.capacity() + w.poly_incidence.entry.capacity() +
-            w.poly_incidence.wall_offset.capacity()) * 4;
+            w.poly_incidence.wall_offset.capacity()) *
+           4;
   bytes += w.search->memory_bytes();
   return bytes;
 }

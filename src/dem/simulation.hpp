@@ -26,9 +26,9 @@ class Stage;
 class ProbeSet;
 
 struct ContactInfo {
-  int a = -1, b = -1;   // block ids; for a wall contact, b is the wall id
+  int a = -1, b = -1;  // block ids; for a wall contact, b is the wall id
   bool wall = false;
-  double x = 0, y = 0;  // m, contact point
+  double x = 0, y = 0;    // m, contact point
   double fn = 0, ft = 0;  // N
   double nx = 0, ny = 0;  // normal (from a to b, or from the wall to the block)
 };
@@ -83,7 +83,7 @@ class Simulation {
   // The scene's probes and their samples (probe/probe_set.hpp); nullptr when it declares none.
   const ProbeSet* probes() const;
   std::uint64_t state_hash() const;
-  std::size_t memory_bytes() const;          // state + contact lists + search
+  std::size_t memory_bytes() const;  // state + contact lists + search
 
   // Edits between steps.
   void remove_wall(int id);

@@ -12,8 +12,8 @@
 #include "contact/pair_scatter.hpp"
 #include "contact/poly_lists.hpp"
 #include "model/blocks.hpp"
-#include "model/shapes.hpp"
 #include "model/scene.hpp"
+#include "model/shapes.hpp"
 #include "model/wall_pieces.hpp"
 #include "probe/energy.hpp"
 #include "search/search.hpp"
@@ -28,22 +28,22 @@ struct EnergyAccount {
 
 // The mutable state that a checkpoint saves and the instability guard restores.
 struct State {
-  double time = 0.0;               // s
+  double time = 0.0;  // s
   std::uint64_t steps = 0;
   BlockArrays blocks;
   BlockPairs pairs;
   WallContacts wall_contacts;
-  std::vector<Vec2> wall_offset;   // m, displacement of each wall since the start
+  std::vector<Vec2> wall_offset;  // m, displacement of each wall since the start
   std::vector<std::uint8_t> wall_alive;
   EnergyAccount energy;
-  double adaptive_c = 0.0;         // 1/s, current servo-controlled global damping
-  double last_kinetic = -1.0;      // J, kinetic energy at the previous adaptive-damping update
+  double adaptive_c = 0.0;     // 1/s, current servo-controlled global damping
+  double last_kinetic = -1.0;  // J, kinetic energy at the previous adaptive-damping update
   std::int32_t next_block_id = 0;
   std::uint64_t removed_blocks = 0;
-  double dt = 0.0;                 // s, fixed at build (kept so a restart is exact)
-  double critical_dt = 0.0;        // s
-  Energy start_energy;             // J, at build (the instability guard's reference)
-  double peak_mechanical = 0.0;    // J, largest kinetic + strain energy seen by the guard
+  double dt = 0.0;               // s, fixed at build (kept so a restart is exact)
+  double critical_dt = 0.0;      // s
+  Energy start_energy;           // J, at build (the instability guard's reference)
+  double peak_mechanical = 0.0;  // J, largest kinetic + strain energy seen by the guard
   // Polygon blocks (empty in a disc-only scene): shapes and their contact lists.
   ShapeStore shapes;
   PolyPairs poly_pairs;
@@ -51,38 +51,39 @@ struct State {
 };
 
 struct World {
-  Scene scene;                     // the description (materials, settings, initial specs)
+  Scene scene;  // the description (materials, settings, initial specs)
   PairTable table;
-  WallPieces walls;                // compiled walls (positions follow wall_offset)
+  WallPieces walls;  // compiled walls (positions follow wall_offset)
   State s;
-  double dt = 0.0;                 // s
-  double critical_dt = 0.0;        // s, at build
-  double current_critical_dt = 0.0;// s, from the contacts at the last search
-  double margin = 0.0;             // m
-  double r_max = 0.0, r_min = 0.0; // m
+  double dt = 0.0;                   // s
+  double critical_dt = 0.0;          // s, at build
+  double current_critical_dt = 0.0;  // s, from the contacts at the last search
+  double margin = 0.0;               // m
+  double r_max = 0.0, r_min = 0.0;   // m
   std::unique_ptr<Search> search;
   Candidates candidates;
   Incidence incidence;
   bool need_search = true;
-  double travel = 0.0;             // m, bound on any block's displacement since the last search
+  double travel = 0.0;  // m, bound on any block's displacement since the last search
   std::uint64_t searches = 0;
   int threads = 1;
-  double step_dissipated = 0.0;    // J, this step (adaptive damping reads it)
+  double step_dissipated = 0.0;  // J, this step (adaptive damping reads it)
   int step_contacts = 0;
-  std::vector<HotBlock> hot;        // packed copy of what the pair loop reads (contact stage)
-  std::vector<BlockForce> pair_sums;  // this step's disc-pair force on each block (pair_scatter.hpp)
-  std::vector<std::size_t> pair_chunk;  // first pair of each block chunk (+ the end)
+  std::vector<HotBlock> hot;  // packed copy of what the pair loop reads (contact stage)
+  std::vector<BlockForce>
+      pair_sums;  // this step's disc-pair force on each block (pair_scatter.hpp)
+  std::vector<std::size_t> pair_chunk;             // first pair of each block chunk (+ the end)
   std::vector<std::vector<ForeignForce>> foreign;  // per block chunk
-  std::vector<double> chunk_diss;  // per fixed chunk of pairs
+  std::vector<double> chunk_diss;                  // per fixed chunk of pairs
   std::vector<int> chunk_contacts;
   bool dashpot = false, friction = false;
   bool rolling = false, cohesion = false;  // some pair has rolling resistance / cohesion
   bool warned_dt = false;
   // Polygons: set at build when the scene has any; the stages run no polygon code otherwise.
   bool polygons = false;
-  Candidates poly_candidates;      // the search's candidates that involve a polygon
+  Candidates poly_candidates;  // the search's candidates that involve a polygon
   PolyIncidence poly_incidence;
-  std::vector<Vec2> poly_world;    // m, world vertices of the shapes (contact stage, per step)
+  std::vector<Vec2> poly_world;  // m, world vertices of the shapes (contact stage, per step)
 };
 
 }  // namespace dem

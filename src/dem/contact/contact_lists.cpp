@@ -44,7 +44,8 @@ double merge_block_pairs(BlockPairs& pairs, const std::vector<std::uint64_t>& ca
     const std::int32_t b = static_cast<std::int32_t>(key_lo(cand[k]));
     // Old pairs not among the candidates are dropped.
     while (o < pairs.size() && pair_key(pairs.i[o], pairs.j[o]) < cand[k]) {
-      if (pairs.active[o]) dropped += 0.5 * pairs.ft[o] * pairs.ft[o] / table(mat[pairs.i[o]], mat[pairs.j[o]]).kt;
+      if (pairs.active[o])
+        dropped += 0.5 * pairs.ft[o] * pairs.ft[o] / table(mat[pairs.i[o]], mat[pairs.j[o]]).kt;
       ++o;
     }
     out.i[k] = a, out.j[k] = b;
@@ -57,7 +58,8 @@ double merge_block_pairs(BlockPairs& pairs, const std::vector<std::uint64_t>& ca
     if (kept) ++o;
   }
   for (; o < pairs.size(); ++o)
-    if (pairs.active[o]) dropped += 0.5 * pairs.ft[o] * pairs.ft[o] / table(mat[pairs.i[o]], mat[pairs.j[o]]).kt;
+    if (pairs.active[o])
+      dropped += 0.5 * pairs.ft[o] * pairs.ft[o] / table(mat[pairs.i[o]], mat[pairs.j[o]]).kt;
   pairs = std::move(out);
   return dropped;
 }

@@ -29,11 +29,11 @@ struct PairForce {
 };
 
 struct BlockPairs {
-  std::vector<std::int32_t> i, j;       // block indices, i < j
-  std::vector<double> ft;               // N, tangential spring force (history, along t)
-  std::vector<double> cn;               // N s/m, normal dashpot coefficient
-  std::vector<std::uint8_t> active;     // touching at the last evaluation
-  std::vector<double> fn;               // N, normal force (>= 0)
+  std::vector<std::int32_t> i, j;    // block indices, i < j
+  std::vector<double> ft;            // N, tangential spring force (history, along t)
+  std::vector<double> cn;            // N s/m, normal dashpot coefficient
+  std::vector<std::uint8_t> active;  // touching at the last evaluation
+  std::vector<double> fn;            // N, normal force (>= 0)
   // Rolling resistance (contact/rolling.hpp): the rolling spring's moment on i (N m), kept only
   // when the scene has rolling (rolling_history set at build; empty otherwise).
   std::vector<double> mr;
@@ -49,14 +49,14 @@ struct BlockPairs {
 
 struct WallContacts {
   std::vector<std::int32_t> block;
-  std::vector<std::int32_t> group;      // smooth wall group (WallPieces::groups)
-  std::vector<std::int32_t> lo, hi;     // candidate pieces [lo, hi] of that group
-  std::vector<std::int32_t> piece;      // the piece in contact at the last evaluation
+  std::vector<std::int32_t> group;   // smooth wall group (WallPieces::groups)
+  std::vector<std::int32_t> lo, hi;  // candidate pieces [lo, hi] of that group
+  std::vector<std::int32_t> piece;   // the piece in contact at the last evaluation
   std::vector<double> ft, cn;
   std::vector<std::uint8_t> active;
-  std::vector<double> fn, fx, fy, tq;   // force and torque on the block
-  std::vector<double> px, py;           // m, contact point on the wall
-  std::vector<double> mr;               // N m, rolling moment on the block (only with rolling)
+  std::vector<double> fn, fx, fy, tq;  // force and torque on the block
+  std::vector<double> px, py;          // m, contact point on the wall
+  std::vector<double> mr;              // N m, rolling moment on the block (only with rolling)
   bool rolling_history = false;
   std::size_t size() const { return block.size(); }
   void resize(std::size_t n);

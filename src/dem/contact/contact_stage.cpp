@@ -13,8 +13,8 @@ namespace dem {
 PairScatter begin_block_chunk(World& w, std::size_t c) {
   // The chunk's blocks start from zero; its foreign list from empty.
   const std::size_t n = w.s.blocks.size(), b = c * kBlockChunk, e = std::min(n, b + kBlockChunk);
-  std::fill(w.pair_sums.begin() + static_cast<std::ptrdiff_t>(b), w.pair_sums.begin() + static_cast<std::ptrdiff_t>(e),
-            BlockForce{});
+  std::fill(w.pair_sums.begin() + static_cast<std::ptrdiff_t>(b),
+            w.pair_sums.begin() + static_cast<std::ptrdiff_t>(e), BlockForce{});
   w.foreign[c].clear();
   return {w.pair_sums.data(), static_cast<std::int32_t>(e), &w.foreign[c]};
 }
@@ -39,10 +39,14 @@ void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {
 ContactStage::ContactStage(const World& w) {
   // One material: its parameters are hoisted out of the loop (no table look-up per pair).
   const bool one = w.table.n == 1;
-  if (w.dashpot && w.friction) pairs_ = pick_pairs<true, true>(one), walls_ = walls_kernel<true, true>;
-  if (w.dashpot && !w.friction) pairs_ = pick_pairs<true, false>(one), walls_ = walls_kernel<true, false>;
-  if (!w.dashpot && w.friction) pairs_ = pick_pairs<false, true>(one), walls_ = walls_kernel<false, true>;
-  if (!w.dashpot && !w.friction) pairs_ = pick_pairs<false, false>(one), walls_ = walls_kernel<false, false>;
+  if (w.dashpot && w.friction)
+    pairs_ = pick_pairs<true, true>(one), walls_ = walls_kernel<true, true>;
+  if (w.dashpot && !w.friction)
+    pairs_ = pick_pairs<true, false>(one), walls_ = walls_kernel<true, false>;
+  if (!w.dashpot && w.friction)
+    pairs_ = pick_pairs<false, true>(one), walls_ = walls_kernel<false, true>;
+  if (!w.dashpot && !w.friction)
+    pairs_ = pick_pairs<false, false>(one), walls_ = walls_kernel<false, false>;
   if (w.rolling || w.cohesion) {  // the effect kernels (contact/effect_kernels.hpp)
     const EffectKernels k = pick_effect_kernels(w.dashpot, w.friction, one, w.rolling, w.cohesion);
     pairs_ = k.pairs, walls_ = k.walls;
@@ -69,9 +73,10 @@ void ContactStage::run(World& w) {
     const std::vector<std::int32_t>& pi = w.s.pairs.i;
     for (std::size_t c = 0; c <= cb; ++c)
       w.pair_chunk[c] = c == cb ? np
-                                : static_cast<std::size_t>(std::lower_bound(pi.begin(), pi.end(),
-                                                                            static_cast<std::int32_t>(c * kBlockChunk)) -
-                                                           pi.begin());
+                                : static_cast<std::size_t>(
+                                      std::lower_bound(pi.begin(), pi.end(),
+                                                       static_cast<std::int32_t>(c * kBlockChunk)) -
+                                      pi.begin());
   }
   const std::size_t cw = (nw + kChunk - 1) / kChunk;
   // Polygon lists (empty without polygons): their chunks follow the discs', in a fixed order.
@@ -79,7 +84,8 @@ void ContactStage::run(World& w) {
   // A polygon contact costs several disc pairs (clipping, closest features): smaller chunks, and
   // it weighs more in the decision to go parallel.
   constexpr std::size_t kPolyChunk = 256, kPolyWeight = 8;
-  const std::size_t cpp = (npp + kPolyChunk - 1) / kPolyChunk, cpw = (npw + kPolyChunk - 1) / kPolyChunk;
+  const std::size_t cpp = (npp + kPolyChunk - 1) / kPolyChunk,
+                    cpw = (npw + kPolyChunk - 1) / kPolyChunk;
   const std::ptrdiff_t work = static_cast<std::ptrdiff_t>(np + nw + kPolyWeight * (npp + npw));
   const std::size_t c0 = cb, c1 = c0 + cw, c2 = c1 + cpp;
   const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>(c2 + cpw);
@@ -119,7 +125,8 @@ void ContactStage::run(World& w) {
     }
   double diss = 0.0;
   int contacts = 0;
-  for (std::ptrdiff_t c = 0; c < chunks; ++c) diss += w.chunk_diss[c], contacts += w.chunk_contacts[c];
+  for (std::ptrdiff_t c = 0; c < chunks; ++c)
+    diss += w.chunk_diss[c], contacts += w.chunk_contacts[c];
   w.s.energy.dissipated += diss;
   w.step_dissipated = diss;
   w.step_contacts = contacts;
@@ -174,12 +181,16 @@ void gather(World& w) {
 
 void ForceStage::run(World& w) {
   if (polygons_) {
-    if (gravity_) gather<true, true>(w);
-    else gather<false, true>(w);
+    if (gravity_)
+      gather<true, true>(w);
+    else
+      gather<false, true>(w);
     return;
   }
-  if (gravity_) gather<true, false>(w);
-  else gather<false, false>(w);
+  if (gravity_)
+    gather<true, false>(w);
+  else
+    gather<false, false>(w);
 }
 
 }  // namespace dem

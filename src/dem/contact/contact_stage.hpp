@@ -22,7 +22,7 @@ class ContactStage final : public Stage {
 
  private:
   std::string name_ = "contacts";  // "contacts + rolling resistance + cohesion" when they run
-  PairKernel pairs_ = nullptr;  // picked once; runs one block chunk (contact/pair_scatter.hpp)
+  PairKernel pairs_ = nullptr;     // picked once; runs one block chunk (contact/pair_scatter.hpp)
   void (*walls_)(World&, std::size_t, std::size_t, struct KernelEnergy&) = nullptr;
   // Polygon kernels (contact/poly_kernels.hpp); null in a scene without polygons.
   void (*poly_pairs_)(World&, std::size_t, std::size_t, struct KernelEnergy&) = nullptr;

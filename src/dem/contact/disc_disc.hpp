@@ -15,8 +15,8 @@
 #include "contact/cohesion.hpp"
 #include "contact/contact_lists.hpp"
 #include "contact/linear_cundall.hpp"
-#include "contact/pair_scatter.hpp"
 #include "contact/pair_params.hpp"
+#include "contact/pair_scatter.hpp"
 #include "contact/rolling.hpp"
 #include "model/blocks.hpp"
 

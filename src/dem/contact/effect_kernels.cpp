@@ -10,8 +10,8 @@ namespace {
 template <bool D, bool F, bool One, bool R, bool C>
 void pairs_kernel(World& w, std::size_t c, KernelEnergy& en) {
   const PairScatter out = begin_block_chunk(w, c);
-  disc_disc_range<D, F, One, R, C>(w.s.blocks, w.hot.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c],
-                                   w.pair_chunk[c + 1], out, en);
+  disc_disc_range<D, F, One, R, C>(w.s.blocks, w.hot.data(), w.s.pairs, w.table, w.dt,
+                                   w.pair_chunk[c], w.pair_chunk[c + 1], out, en);
 }
 template <bool D, bool F, bool R, bool C>
 void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {

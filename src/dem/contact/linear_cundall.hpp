@@ -15,8 +15,8 @@
 #pragma once
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 
 #include "contact/pair_params.hpp"
 
@@ -45,7 +45,8 @@ inline double window_fraction(double d, double h) {
 // predictable; on a random condition that jump is mispredicted half the time).
 inline double select(bool c, double a, double b) {
   const std::uint64_t m = 0 - static_cast<std::uint64_t>(c);
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) | (std::bit_cast<std::uint64_t>(b) & ~m));
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
+                               (std::bit_cast<std::uint64_t>(b) & ~m));
 }
 
 template <bool kDashpot, bool kFriction>
@@ -85,15 +86,16 @@ inline LinearCundallOut linear_cundall(const PairParams& pp, double cn, double d
 // energy. Zero for a purely elastic contact; the dashpot, the clamp, Coulomb slip, and springs
 // released when the contact ends all show up here. delta is the new overlap, vn and vt the
 // normal and tangential relative velocities over the drift.
-inline double contact_dissipation(const PairParams& pp, double fn_old, double fn_new,
-                                  double ft_old, double ft_new, double delta, double vn, double vt,
-                                  double dt, bool friction) {
+inline double contact_dissipation(const PairParams& pp, double fn_old, double fn_new, double ft_old,
+                                  double ft_new, double delta, double vn, double vt, double dt,
+                                  bool friction) {
   const double dd = -vn * dt;  // overlap increase over the drift
   const double d_new = delta > 0.0 ? delta : 0.0;
   const double d_old = delta - dd > 0.0 ? delta - dd : 0.0;
   double diss = 0.5 * (fn_old + fn_new) * dd - 0.5 * pp.kn * (d_new * d_new - d_old * d_old);
   if (friction)
-    diss += -0.5 * (ft_old + ft_new) * vt * dt - 0.5 * (ft_new * ft_new - ft_old * ft_old) * pp.inv_kt;
+    diss +=
+        -0.5 * (ft_old + ft_new) * vt * dt - 0.5 * (ft_new * ft_new - ft_old * ft_old) * pp.inv_kt;
   return diss;
 }
 

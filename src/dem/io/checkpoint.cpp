@@ -1,13 +1,13 @@
 #include "io/checkpoint.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 #include <tuple>
-
-#include <unistd.h>
 
 #include "io/binary_io.hpp"
 #include "model/effects_check.hpp"
@@ -101,15 +101,19 @@ void put_state(Writer& o, const State& s) {
   o.vec(C.py);
   o.vec(s.wall_offset), o.vec(s.wall_alive);
   o.pod(s.energy), o.pod(s.adaptive_c), o.pod(s.last_kinetic), o.pod(s.next_block_id);
-  o.pod(s.removed_blocks), o.pod(s.dt), o.pod(s.critical_dt), o.pod(s.start_energy), o.pod(s.peak_mechanical);
+  o.pod(s.removed_blocks), o.pod(s.dt), o.pod(s.critical_dt), o.pod(s.start_energy),
+      o.pod(s.peak_mechanical);
   // Version 2: polygon shapes and their contact lists.
   o.vec(s.shapes.offset), o.vec(s.shapes.local);
   const PolyPairs& Q = s.poly_pairs;
   o.vec(Q.i), o.vec(Q.j), o.vec(Q.lc), o.vec(Q.ft), o.vec(Q.cn), o.vec(Q.active), o.vec(Q.fn);
-  o.vec(Q.strain), o.vec(Q.mr), o.vec(Q.depth), o.vec(Q.force), o.vec(Q.px), o.vec(Q.py), o.vec(Q.nx), o.vec(Q.ny);
+  o.vec(Q.strain), o.vec(Q.mr), o.vec(Q.depth), o.vec(Q.force), o.vec(Q.px), o.vec(Q.py),
+      o.vec(Q.nx), o.vec(Q.ny);
   const PolyWallContacts& V = s.poly_walls;
-  o.vec(V.block), o.vec(V.group), o.vec(V.feature), o.vec(V.lo), o.vec(V.hi), o.vec(V.ft), o.vec(V.cn);
-  o.vec(V.active), o.vec(V.fn), o.vec(V.strain), o.vec(V.depth), o.vec(V.fx), o.vec(V.fy), o.vec(V.tq);
+  o.vec(V.block), o.vec(V.group), o.vec(V.feature), o.vec(V.lo), o.vec(V.hi), o.vec(V.ft),
+      o.vec(V.cn);
+  o.vec(V.active), o.vec(V.fn), o.vec(V.strain), o.vec(V.depth), o.vec(V.fx), o.vec(V.fy),
+      o.vec(V.tq);
   o.vec(V.px), o.vec(V.py), o.vec(V.nx), o.vec(V.ny);
 }
 
@@ -171,20 +175,26 @@ void check_block_kinds(const State& s) {
 void get_polygons(Reader& in, State& s) {
   ShapeStore& S = s.shapes;
   in.vec(S.offset), in.vec(S.local);
-  if (S.offset.empty() || S.offset[0] != 0 || static_cast<std::size_t>(S.offset.back()) != S.local.size())
+  if (S.offset.empty() || S.offset[0] != 0 ||
+      static_cast<std::size_t>(S.offset.back()) != S.local.size())
     throw FormatError("polygon shapes are malformed");
   for (std::size_t k = 0; k + 1 < S.offset.size(); ++k) {
     const int c = S.offset[k + 1] - S.offset[k];
-    if (c < 3 || c > kMaxPolygonVertices) throw FormatError("a polygon shape has a bad vertex count");
+    if (c < 3 || c > kMaxPolygonVertices)
+      throw FormatError("a polygon shape has a bad vertex count");
   }
   for (const Vec2& v : S.local)
-    if (!std::isfinite(v.x) || !std::isfinite(v.y)) throw FormatError("a polygon vertex is not finite");
+    if (!std::isfinite(v.x) || !std::isfinite(v.y))
+      throw FormatError("a polygon vertex is not finite");
   check_block_kinds(s);
   PolyPairs& Q = s.poly_pairs;
-  in.vec(Q.i), in.vec(Q.j), in.vec(Q.lc), in.vec(Q.ft), in.vec(Q.cn), in.vec(Q.active), in.vec(Q.fn);
-  in.vec(Q.strain), in.vec(Q.mr), in.vec(Q.depth), in.vec(Q.force), in.vec(Q.px), in.vec(Q.py), in.vec(Q.nx), in.vec(Q.ny);
+  in.vec(Q.i), in.vec(Q.j), in.vec(Q.lc), in.vec(Q.ft), in.vec(Q.cn), in.vec(Q.active),
+      in.vec(Q.fn);
+  in.vec(Q.strain), in.vec(Q.mr), in.vec(Q.depth), in.vec(Q.force), in.vec(Q.px), in.vec(Q.py),
+      in.vec(Q.nx), in.vec(Q.ny);
   const std::size_t nq = Q.i.size();
-  if (!same_size(nq, Q.j, Q.lc, Q.ft, Q.cn, Q.active, Q.fn, Q.strain, Q.mr, Q.depth, Q.force, Q.px, Q.py, Q.nx, Q.ny))
+  if (!same_size(nq, Q.j, Q.lc, Q.ft, Q.cn, Q.active, Q.fn, Q.strain, Q.mr, Q.depth, Q.force, Q.px,
+                 Q.py, Q.nx, Q.ny))
     throw FormatError("polygon contact arrays differ in length");
   const std::size_t n = s.blocks.size();
   constexpr auto kPoly = static_cast<std::uint8_t>(BlockKind::Polygon);
@@ -196,16 +206,19 @@ void get_polygons(Reader& in, State& s) {
       throw FormatError("polygon contact list holds a disc pair");
   }
   PolyWallContacts& V = s.poly_walls;
-  in.vec(V.block), in.vec(V.group), in.vec(V.feature), in.vec(V.lo), in.vec(V.hi), in.vec(V.ft), in.vec(V.cn);
-  in.vec(V.active), in.vec(V.fn), in.vec(V.strain), in.vec(V.depth), in.vec(V.fx), in.vec(V.fy), in.vec(V.tq);
+  in.vec(V.block), in.vec(V.group), in.vec(V.feature), in.vec(V.lo), in.vec(V.hi), in.vec(V.ft),
+      in.vec(V.cn);
+  in.vec(V.active), in.vec(V.fn), in.vec(V.strain), in.vec(V.depth), in.vec(V.fx), in.vec(V.fy),
+      in.vec(V.tq);
   in.vec(V.px), in.vec(V.py), in.vec(V.nx), in.vec(V.ny);
   const std::size_t nv = V.block.size();
-  if (!same_size(nv, V.group, V.feature, V.lo, V.hi, V.ft, V.cn, V.active, V.fn, V.strain, V.depth, V.fx,
-                 V.fy, V.tq, V.px, V.py, V.nx, V.ny))
+  if (!same_size(nv, V.group, V.feature, V.lo, V.hi, V.ft, V.cn, V.active, V.fn, V.strain, V.depth,
+                 V.fx, V.fy, V.tq, V.px, V.py, V.nx, V.ny))
     throw FormatError("polygon wall contact arrays differ in length");
   for (std::size_t k = 0; k < nv; ++k) {
     const int b = V.block[k];
-    if (b < 0 || static_cast<std::size_t>(b) >= n || s.blocks.kind[b] != kPoly || V.feature[k] < 0 ||
+    if (b < 0 || static_cast<std::size_t>(b) >= n || s.blocks.kind[b] != kPoly ||
+        V.feature[k] < 0 ||
         (V.feature[k] < kBulgeFeature && V.feature[k] >= s.shapes.count(s.blocks.shape[b])) ||
         (k > 0 && !(std::make_tuple(V.block[k - 1], V.group[k - 1], V.feature[k - 1]) <
                     std::make_tuple(V.block[k], V.group[k], V.feature[k]))))
@@ -227,8 +240,10 @@ void get_state(Reader& in, State& s, const Scene& sc, unsigned version) {
   const std::size_t np = P.i.size();
   for (auto* v : {&P.ft, &P.cn, &P.fn})
     if (v->size() != np) throw FormatError("contact arrays differ in length");
-  if (!old_force.empty() && old_force.size() != np) throw FormatError("contact arrays differ in length");
-  if (P.j.size() != np || P.active.size() != np) throw FormatError("contact arrays differ in length");
+  if (!old_force.empty() && old_force.size() != np)
+    throw FormatError("contact arrays differ in length");
+  if (P.j.size() != np || P.active.size() != np)
+    throw FormatError("contact arrays differ in length");
   for (std::size_t p = 0; p < np; ++p)
     if (P.i[p] < 0 || P.j[p] <= P.i[p] || static_cast<std::size_t>(P.j[p]) >= n ||
         (p > 0 && !(P.i[p - 1] < P.i[p] || (P.i[p - 1] == P.i[p] && P.j[p - 1] < P.j[p]))))
@@ -253,16 +268,21 @@ void get_state(Reader& in, State& s, const Scene& sc, unsigned version) {
   s.peak_mechanical = in.pod<double>();
   if (!(s.dt > 0.0) || !std::isfinite(s.dt)) throw FormatError("bad time step");
   for (std::size_t k = 0; k < n; ++k) {
-    if (s.blocks.material[k] >= sc.materials.size()) throw FormatError("block material out of range");
-    if (!(s.blocks.radius[k] > 0.0) || !(s.blocks.inv_mass[k] > 0.0) || !(s.blocks.inv_inertia[k] > 0.0))
+    if (s.blocks.material[k] >= sc.materials.size())
+      throw FormatError("block material out of range");
+    if (!(s.blocks.radius[k] > 0.0) || !(s.blocks.inv_mass[k] > 0.0) ||
+        !(s.blocks.inv_inertia[k] > 0.0))
       throw FormatError("block with a non-positive radius or mass");
     const BlockArrays& B = s.blocks;
-    for (const double v : {B.x[k], B.y[k], B.vx[k], B.vy[k], B.angle[k], B.spin[k], B.radius[k], B.inv_mass[k],
-                           B.inv_inertia[k]})
-      if (!std::isfinite(v)) throw FormatError("block " + std::to_string(k) + " has a non-finite state");
+    for (const double v : {B.x[k], B.y[k], B.vx[k], B.vy[k], B.angle[k], B.spin[k], B.radius[k],
+                           B.inv_mass[k], B.inv_inertia[k]})
+      if (!std::isfinite(v))
+        throw FormatError("block " + std::to_string(k) + " has a non-finite state");
   }
-  if (version >= 2) get_polygons(in, s);  // shapes, block kinds, polygon contact lists
-  else check_block_kinds(s);              // version 1: discs only (no shapes)
+  if (version >= 2)
+    get_polygons(in, s);  // shapes, block kinds, polygon contact lists
+  else
+    check_block_kinds(s);  // version 1: discs only (no shapes)
 }
 }  // namespace
 
@@ -285,13 +305,14 @@ void decode_checkpoint(const std::vector<char>& bytes, Scene& scene, State& s) {
     if (in.pod<char>() != c) throw FormatError("not a SAND checkpoint (bad magic)");
   const auto version = in.pod<std::uint32_t>();
   if (version != kCheckpointVersion && (version < 1 || version > 3))
-    throw FormatError("checkpoint version " + std::to_string(version) + " is not supported (expected " +
-                      std::to_string(kCheckpointVersion) + ")");
+    throw FormatError("checkpoint version " + std::to_string(version) +
+                      " is not supported (expected " + std::to_string(kCheckpointVersion) + ")");
   std::vector<char> body;
   in.vec(body);
   const auto sum = in.pod<std::uint64_t>();
   if (!in.done()) throw FormatError("trailing bytes after the checksum");
-  if (sum != fnv1a(body.data(), body.size())) throw FormatError("checksum mismatch: the file is corrupted");
+  if (sum != fnv1a(body.data(), body.size()))
+    throw FormatError("checksum mismatch: the file is corrupted");
   Reader b(body.data(), body.size());
   try {
     get_scene(b, scene);
@@ -309,8 +330,8 @@ void write_file_atomic(const std::string& path, const std::vector<char>& bytes) 
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw std::runtime_error("cannot write " + tmp);
     // Flushed to the disk before the rename, so a power cut cannot leave a renamed but empty file.
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0 &&
-                    ::fsync(::fileno(f)) == 0;
+    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() &&
+                    std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
     std::fclose(f);
     if (!ok) throw std::runtime_error("cannot write " + tmp);
   }
@@ -329,7 +350,9 @@ std::vector<char> read_file(const std::string& path) {
 
 namespace dem {
 
-void Simulation::write_checkpoint(const std::string& path) const { write_checkpoint(path, w_->s); }
+void Simulation::write_checkpoint(const std::string& path) const {
+  write_checkpoint(path, w_->s);
+}
 
 void Simulation::write_checkpoint(const std::string& path, const State& s) const {
   Scene sc = w_->scene;
@@ -341,8 +364,8 @@ Simulation Simulation::read_checkpoint(const std::string& path, SimulationOption
   return read_checkpoint_bytes(io::read_file(path), path, opt);
 }
 
-Simulation Simulation::read_checkpoint_bytes(const std::vector<char>& bytes, const std::string& name,
-                                             SimulationOptions opt) {
+Simulation Simulation::read_checkpoint_bytes(const std::vector<char>& bytes,
+                                             const std::string& name, SimulationOptions opt) {
   Scene sc;
   State s;
   try {

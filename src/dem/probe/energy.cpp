@@ -16,13 +16,16 @@ double polygon_strain(const World& w) {
   const PolyPairs& P = w.s.poly_pairs;
   for (std::size_t p = 0; p < P.size(); ++p)
     if (P.active[p])
-      e += P.strain[p] + tangential_energy(P.ft[p], w.table(B.material[P.i[p]], B.material[P.j[p]]).kt);
+      e += P.strain[p] +
+           tangential_energy(P.ft[p], w.table(B.material[P.i[p]], B.material[P.j[p]]).kt);
   const PolyWallContacts& C = w.s.poly_walls;
   for (std::size_t k = 0; k < C.size(); ++k)
     if (C.active[k])
-      e += C.strain[k] +
-           tangential_energy(C.ft[k], w.table(B.material[C.block[k]],
-                                              w.walls.wall_material[w.walls.groups[C.group[k]].wall]).kt);
+      e +=
+          C.strain[k] +
+          tangential_energy(C.ft[k], w.table(B.material[C.block[k]],
+                                             w.walls.wall_material[w.walls.groups[C.group[k]].wall])
+                                         .kt);
   return e;
 }
 
@@ -158,19 +161,24 @@ void remove_block_at(World& w, std::size_t k) {
   const PolyPairs& QP = w.s.poly_pairs;
   for (std::size_t p = 0; p < QP.size(); ++p)
     if (QP.active[p] && (QP.i[p] == kk || QP.j[p] == kk))
-      e += QP.strain[p] + tangential_energy(QP.ft[p], w.table(B.material[QP.i[p]], B.material[QP.j[p]]).kt);
+      e += QP.strain[p] +
+           tangential_energy(QP.ft[p], w.table(B.material[QP.i[p]], B.material[QP.j[p]]).kt);
   const PolyWallContacts& QW = w.s.poly_walls;
   for (std::size_t q = 0; q < QW.size(); ++q)
     if (QW.active[q] && QW.block[q] == kk)
       e += QW.strain[q] +
-           tangential_energy(QW.ft[q], w.table(B.material[k], w.walls.wall_material[w.walls.groups[QW.group[q]].wall]).kt);
+           tangential_energy(
+               QW.ft[q],
+               w.table(B.material[k], w.walls.wall_material[w.walls.groups[QW.group[q]].wall]).kt);
   w.s.energy.removed += e;
   // Keep the order of the other blocks (so that sums keep their order): shift down.
   const std::size_t n = B.size();
   for (std::size_t q = k; q + 1 < n; ++q) B.move(q + 1, q);
   B.resize(n - 1);
   // Contact lists refer to indices: drop the block's entries and renumber.
-  auto fix = [k](std::int32_t& v) { if (v > static_cast<std::int32_t>(k)) --v; };
+  auto fix = [k](std::int32_t& v) {
+    if (v > static_cast<std::int32_t>(k)) --v;
+  };
   BlockPairs& PP = w.s.pairs;
   std::size_t o = 0;
   for (std::size_t p = 0; p < PP.size(); ++p) {
@@ -187,7 +195,8 @@ void remove_block_at(World& w, std::size_t k) {
   for (std::size_t q = 0; q < CC.size(); ++q) {
     if (CC.block[q] == static_cast<int>(k)) continue;
     CC.block[o] = CC.block[q], CC.group[o] = CC.group[q], CC.lo[o] = CC.lo[q], CC.hi[o] = CC.hi[q];
-    CC.piece[o] = CC.piece[q], CC.ft[o] = CC.ft[q], CC.cn[o] = CC.cn[q], CC.active[o] = CC.active[q];
+    CC.piece[o] = CC.piece[q], CC.ft[o] = CC.ft[q], CC.cn[o] = CC.cn[q],
+    CC.active[o] = CC.active[q];
     CC.fn[o] = CC.fn[q], CC.fx[o] = CC.fx[q], CC.fy[o] = CC.fy[q], CC.tq[o] = CC.tq[q];
     CC.px[o] = CC.px[q], CC.py[o] = CC.py[q];
     if (CC.rolling_history) CC.mr[o] = CC.mr[q];

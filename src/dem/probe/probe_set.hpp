@@ -31,7 +31,7 @@ struct StationProbe {
 
 struct TrackProbe {
   int id = -1;
-  bool present = true;  // false once the block has been removed
+  bool present = true;   // false once the block has been removed
   std::size_t slot = 0;  // its index at the last sample (a hint: indices change on re-ordering)
   std::vector<TrackSample> samples;
 };

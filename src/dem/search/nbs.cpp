@@ -59,9 +59,12 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   if (packed && in.n < 4096) {  // small: a comparison sort beats 65536-bucket passes
     std::sort(keyed_.begin(), keyed_.end());
   } else if (packed) {
-    radix_sort(keyed_, tmp_, bits_for(((static_cast<std::uint64_t>(f.ncy - 1) << bc |
-                                        static_cast<std::uint64_t>(f.ncx - 1))
-                                       << bb) | ((std::uint64_t{1} << bb) - 1)));
+    radix_sort(
+        keyed_, tmp_,
+        bits_for(
+            ((static_cast<std::uint64_t>(f.ncy - 1) << bc | static_cast<std::uint64_t>(f.ncx - 1))
+             << bb) |
+            ((std::uint64_t{1} << bb) - 1)));
   } else {  // astronomically spread blocks: fall back to a comparison sort on (row, col, id)
     std::vector<std::uint32_t> idx(in.n);
     for (std::size_t a = 0; a < in.n; ++a) idx[a] = static_cast<std::uint32_t>(a);
@@ -97,7 +100,7 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
       }
   };
   // Walk the cells row by row; `lower` points into the row below and only moves forward.
-  std::size_t row_begin = 0;        // first cell of the current row
+  std::size_t row_begin = 0;             // first cell of the current row
   std::size_t lower = 0, lower_end = 0;  // cells of row - 1 (empty range if that row is empty)
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const std::uint32_t cy = key_hi(cells_[c].key), cx = key_lo(cells_[c].key);
@@ -133,10 +136,12 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
       for (std::int64_t cy = cr.y0; cy <= cr.y1; ++cy) {
         const std::uint64_t row = static_cast<std::uint64_t>(cy) << 32;
         const std::uint64_t last = row | static_cast<std::uint64_t>(cr.x1);
-        auto c = std::lower_bound(cells_.begin(), cells_.end(), row | static_cast<std::uint64_t>(cr.x0), by_key);
+        auto c = std::lower_bound(cells_.begin(), cells_.end(),
+                                  row | static_cast<std::uint64_t>(cr.x0), by_key);
         for (; c != cells_.end() && c->key <= last; ++c)
           for (std::uint32_t q = c->begin; q < c->end; ++q)
-            if (near_piece(in, order_[q], piece)) out.wall_pairs.push_back(pair_key(order_[q], static_cast<std::uint32_t>(p)));
+            if (near_piece(in, order_[q], piece))
+              out.wall_pairs.push_back(pair_key(order_[q], static_cast<std::uint32_t>(p)));
       }
     }
   }
@@ -145,8 +150,8 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   if (out.block_pairs.size() >= 4096) {
     std::vector<std::uint64_t> scratch;  // transient, as std::sort's own would be
     radix_sort(out.block_pairs, scratch, bits_for(top));
-  }
-  else std::sort(out.block_pairs.begin(), out.block_pairs.end());
+  } else
+    std::sort(out.block_pairs.begin(), out.block_pairs.end());
   std::sort(out.wall_pairs.begin(), out.wall_pairs.end());
 }
 

@@ -22,8 +22,8 @@ class NbsSearch final : public Search {
 
  private:
   struct Cell {
-    std::uint64_t key;          // row << 32 | column
-    std::uint32_t begin, end;   // range in order_
+    std::uint64_t key;         // row << 32 | column
+    std::uint32_t begin, end;  // range in order_
   };
   std::vector<std::uint64_t> keyed_;  // (cell key, block) sort buffer, stored as key*|block
   std::vector<std::uint64_t> tmp_;    // radix sort scratch

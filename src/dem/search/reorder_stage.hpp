@@ -8,8 +8,8 @@
 // (the shape index included; the shapes stay where they are), and the contact lists with their
 // history, remapped and re-sorted by key (the search merges sorted key lists). A pair whose i
 // and j swap has its oriented quantities turned round (a polygon pair's force on j, torques on
-// i and j, rolling or rocking moment on i, normal from i to j); the tangential spring is a scalar along
-// t = perp(n), and its sign does not change (swapping i and j turns both n and the relative
+// i and j, rolling or rocking moment on i, normal from i to j); the tangential spring is a scalar
+// along t = perp(n), and its sign does not change (swapping i and j turns both n and the relative
 // velocity round, so the tangential slip rate is the same). The stage forces a search in the
 // same step, so the incidence lists (and with them the summation order of the forces, by
 // partner index) follow the new order: results change only at the rounding level. (Disc pairs
