@@ -1,6 +1,9 @@
 // bench_peers: SAND and LAMMPS side by side on the identical settled pile (issue #8).
 // Usage: bench_peers [N=40000] [steps=10000] [--dir DIR] [--skins S1,S2,...] [--sweep-steps K]
+// [--rounds R=3]
 //                    [--threads T] [--no-lammps]
+// Runs R rounds (LAMMPS then SAND, each the full run) and reports each round's ratio and the
+// median: this machine's speed drifts over minutes, so only runs made next to each other compare.
 // Writes the pile as a LAMMPS data file and input script (same positions, radii, masses,
 // stiffnesses, damping, friction, dt, gravity and box walls; `dimension 2`, `fix nve/sphere
 // disc`, `fix enforce2d`, `pair_style gran/hooke/history`), runs `lmp` if it is on the PATH
@@ -16,6 +19,7 @@
 // wall dashpot may pull a separating disc slightly (a few discs of the pile touch the walls).
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -169,7 +173,7 @@ std::vector<double> parse_list(const char* s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int n = 40000, steps = 10000, sweep_steps = 1000, threads = 1;
+  int n = 40000, steps = 10000, sweep_steps = 1000, threads = 1, rounds = 3;
   std::string dir = "peers-run";
   std::vector<double> skins = {0.8e-4, 1.6e-4, 3.2e-4, 6.4e-4};
   bool lammps = true;
@@ -193,6 +197,8 @@ int main(int argc, char** argv) {
       threads = std::atoi(next());
     else if (k == "--no-lammps")
       lammps = false;
+    else if (k == "--rounds")
+      rounds = std::max(1, std::atoi(next()));
     else if (positional == 0)
       n = std::atoi(argv[a]), ++positional;
     else if (positional == 1)
@@ -200,7 +206,7 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: bench_peers [N] [steps] [--dir D] [--skins a,b] [--sweep-steps K] "
-                   "[--threads T] [--no-lammps]\n");
+                   "[--threads T] [--rounds R] [--no-lammps]\n");
       return 2;
     }
   }
@@ -211,7 +217,6 @@ int main(int argc, char** argv) {
   write_lammps(scene, p, dir);
   std::printf("pile: %d discs, dt %.4g s, kn %.3g N/m, %d steps; LAMMPS input in %s/in.pile\n", n,
               p.dt, p.kn, steps, dir.c_str());
-  Result lmp;
   double best_skin = 0.0;
   if (lammps && std::system("command -v lmp > /dev/null 2>&1") == 0) {
     double best = 1e300;
@@ -222,27 +227,36 @@ int main(int argc, char** argv) {
                   n * 1.0 * sweep_steps / r.seconds / 1e6, sweep_steps);
       if (r.seconds < best) best = r.seconds, best_skin = skin;
     }
-    if (best_skin > 0.0) lmp = run_lammps(dir, best_skin, steps);
   } else if (lammps) {
     std::printf("  lmp is not installed (Debian package `lammps`): SAND only\n");
   }
-  const Result sand = run_sand(scene, steps, threads);
-  const double sand_rate = n * 1.0 * steps / sand.seconds;
-  std::printf("%-28s %12s %14s %16s %10s\n", "code", "seconds", "M p-steps/s", "KE (J)",
-              "contacts");
-  if (lmp.ok) {
-    const double lmp_rate = n * 1.0 * steps / lmp.seconds;
-    char name[64];
-    std::snprintf(name, sizeof name, "LAMMPS (skin %.3g m)", best_skin);
-    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", name, lmp.seconds, lmp_rate / 1e6,
-                lmp.kinetic, lmp.contacts);
-    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n",
-                ("SAND (" + std::to_string(threads) + " thread)").c_str(), sand.seconds,
+  std::vector<double> ratios;
+  char name[64];
+  std::snprintf(name, sizeof name, "LAMMPS (skin %.3g m)", best_skin);
+  const std::string sand_name =
+      "SAND (" + std::to_string(threads) + (threads > 1 ? " threads)" : " thread)");
+  std::printf("%-6s %-24s %10s %14s %16s %10s\n", "round", "code", "seconds", "M p-steps/s",
+              "KE (J)", "contacts");
+  for (int round = 1; round <= rounds; ++round) {
+    Result lmp;
+    if (best_skin > 0.0) lmp = run_lammps(dir, best_skin, steps);
+    const Result sand = run_sand(scene, steps, threads);
+    const double sand_rate = n * 1.0 * steps / sand.seconds;
+    if (lmp.ok)
+      std::printf("%-6d %-24s %10.3f %14.2f %16.6e %10ld\n", round, name, lmp.seconds,
+                  n * 1.0 * steps / lmp.seconds / 1e6, lmp.kinetic, lmp.contacts);
+    std::printf("%-6d %-24s %10.3f %14.2f %16.6e %10ld\n", round, sand_name.c_str(), sand.seconds,
                 sand_rate / 1e6, sand.kinetic, sand.contacts);
-    std::printf("ratio SAND / LAMMPS: %.2f\n", sand_rate / lmp_rate);
-  } else {
-    std::printf("%-28s %12.3f %14.2f %16.6e %10ld\n", "SAND", sand.seconds, sand_rate / 1e6,
-                sand.kinetic, sand.contacts);
+    if (lmp.ok) {
+      ratios.push_back(sand_rate / (n * 1.0 * steps / lmp.seconds));
+      std::printf("%-6d ratio SAND / LAMMPS: %.2f\n", round, ratios.back());
+    }
+  }
+  if (!ratios.empty()) {
+    std::vector<double> sorted = ratios;
+    std::sort(sorted.begin(), sorted.end());
+    std::printf("ratio SAND / LAMMPS, median of %zu rounds: %.2f (min %.2f, max %.2f)\n",
+                sorted.size(), sorted[sorted.size() / 2], sorted.front(), sorted.back());
   }
   return 0;
 }

@@ -30,6 +30,32 @@ void radix_sort(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp, 
     v.swap(tmp);
   }
 }
+// Sorts pair keys (i << 32 | j) by (i, j): a counting sort on i, then each i's few partners by
+// insertion. O(pairs + blocks), and when the blocks are numbered in space (re-ordering, or a
+// generator's rows) the scatter writes nearly in order: a radix sort's 65536-bucket scatter
+// misses the cache on every write once the pairs outgrow it (millions of discs).
+void sort_by_first_block(std::vector<std::uint64_t>& keys, std::size_t n_blocks) {
+  if (keys.size() < 4096) {
+    std::sort(keys.begin(), keys.end());
+    return;
+  }
+  std::vector<std::uint32_t> start(n_blocks + 1, 0);  // transient, as std::sort's own would be
+  for (std::uint64_t k : keys) ++start[key_hi(k) + 1];
+  for (std::size_t b = 0; b < n_blocks; ++b) start[b + 1] += start[b];
+  std::vector<std::uint64_t> sorted(keys.size());
+  for (std::uint64_t k : keys) sorted[start[key_hi(k)]++] = k;
+  // start[b] is now the end of b's run (the start of b + 1's).
+  std::size_t begin = 0;
+  for (std::size_t b = 0; b < n_blocks; ++b) {
+    const std::size_t end = start[b];
+    for (std::size_t p = begin + 1; p < end; ++p)  // insertion sort: a block has few partners
+      for (std::size_t q = p; q > begin && sorted[q - 1] > sorted[q]; --q)
+        std::swap(sorted[q - 1], sorted[q]);
+    begin = end;
+  }
+  keys.swap(sorted);
+}
+
 int bits_for(std::uint64_t max_value) {
   int b = 0;
   while (b < 64 && (max_value >> b) != 0) b += 16;
@@ -145,13 +171,7 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
       }
     }
   }
-  // Sorted by (i, j): a radix sort on the bits the keys use (i < 2^bb in the high word).
-  const std::uint64_t top = (static_cast<std::uint64_t>(in.n) << 32) | 0xffffffffull;
-  if (out.block_pairs.size() >= 4096) {
-    std::vector<std::uint64_t> scratch;  // transient, as std::sort's own would be
-    radix_sort(out.block_pairs, scratch, bits_for(top));
-  } else
-    std::sort(out.block_pairs.begin(), out.block_pairs.end());
+  sort_by_first_block(out.block_pairs, in.n);
   std::sort(out.wall_pairs.begin(), out.wall_pairs.end());
 }
 
