@@ -18,8 +18,6 @@
 #include "pile.hpp"
 #include "world.hpp"
 #ifdef SAND_BENCH_PLOTS
-#include <QApplication>
-
 #include "accuracy/plot.hpp"
 #endif
 
@@ -117,9 +115,6 @@ int main(int argc, char** argv) {
   }
 #ifdef SAND_BENCH_PLOTS
   if (!png.empty()) {
-    setenv("QT_QPA_PLATFORM", "offscreen", 0);
-    int qargc = 1;
-    QApplication app(qargc, argv);  // Qt Charts are widgets
     std::vector<acc::Series> series;
     for (const char* name : {"nbs", "grid"}) {
       acc::Series s{std::string("engine memory, ") + name, {}, {}};

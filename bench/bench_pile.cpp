@@ -3,7 +3,8 @@
 //                   [width_factor=1] [reorder_every=0] [shuffle=0]
 // reorder_every > 0 turns on the spatial re-ordering (search/reorder_stage.hpp); shuffle = 1
 // lists the blocks in a random order first (as a scene assembled from many parts might), so the
-// effect of re-ordering on the pair loop's memory access shows.
+// effect of re-ordering on the pair loop's memory access shows. SAND_BENCH_MARGIN=M (metres) in
+// the environment sets the search margin (default: the engine's, 0.2 r_min).
 #include <omp.h>
 
 #include <algorithm>

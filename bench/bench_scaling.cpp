@@ -21,8 +21,6 @@
 #include "pile.hpp"
 #include "world.hpp"
 #ifdef SAND_BENCH_PLOTS
-#include <QApplication>
-
 #include "accuracy/plot.hpp"
 #endif
 
@@ -134,9 +132,6 @@ int main(int argc, char** argv) {
   }
 #ifdef SAND_BENCH_PLOTS
   if (!png.empty()) {
-    setenv("QT_QPA_PLATFORM", "offscreen", 0);
-    int qargc = 1;
-    QApplication app(qargc, argv);  // Qt Charts are widgets
     acc::Series s{"SAND, " + std::to_string(threads) + " thread(s)", {}, {}};
     for (const Row& r : rows) s.x.push_back(r.n), s.y.push_back(r.rate / 1e6);
     acc::save_chart_png(png,

@@ -57,7 +57,7 @@ inline dem::Scene settled_pile(int n, double width_factor = 1.0, int max_settle_
   dem::Scene s = pile_scene(n, width_factor, rmin, rmax);
   // Cached: settling a large pile takes longer than the benchmark itself.
   char cache[256];
-  if (rmin == 0.8e-3 && rmax == 1.2e-3)
+  if (rmin == 0.8e-3 && rmax == 1.2e-3)  // the benchmark radii: the cache name they always had
     std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g.bin", n, width_factor);
   else
     std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g-r%g-%g.bin", n, width_factor, rmin,

@@ -1,12 +1,14 @@
 // Line charts with markers on linear or logarithmic axes, rendered without a window.
 #include "plot.hpp"
 
+#include <QApplication>
 #include <QtCharts/QChart>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QLogValueAxis>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "plot/chart_export.hpp"
@@ -36,6 +38,14 @@ QAbstractAxis* make_axis(bool log, const std::string& label, double lo, double h
 
 bool save_chart_png(const std::string& path, const ChartSpec& spec,
                     const std::vector<Series>& series) {
+  // Qt Charts are widgets: a program without its own QApplication gets an offscreen one.
+  static int argc = 1;
+  static char name[] = "sand-bench";
+  static char* argv[] = {name, nullptr};
+  if (!QApplication::instance()) {
+    setenv("QT_QPA_PLATFORM", "offscreen", 0);
+    static QApplication app(argc, argv);
+  }
   QChart chart;
   chart.setTitle(QString::fromStdString(spec.title));
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;

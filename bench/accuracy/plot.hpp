@@ -16,6 +16,7 @@ struct ChartSpec {
 };
 
 // Writes a line chart with markers; points that a log axis cannot show (<= 0) are left out.
+// Creates an offscreen QApplication if the program has none.
 bool save_chart_png(const std::string& path, const ChartSpec& spec,
                     const std::vector<Series>& series);
 

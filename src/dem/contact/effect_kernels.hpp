@@ -17,10 +17,6 @@ struct EffectKernels {
   ContactKernel walls = nullptr;
 };
 
-struct PairScatter;
-// Zeroes a block chunk's sums and empties its foreign list; the chunk's view (contact_stage.cpp).
-PairScatter begin_block_chunk(World& w, std::size_t chunk);
-
 EffectKernels pick_effect_kernels(bool dashpot, bool friction, bool one_material, bool rolling,
                                   bool cohesion);
 

@@ -45,4 +45,9 @@ struct PairScatter {
   }
 };
 
+struct World;
+// Zeroes a block chunk's sums and empties its foreign list; returns the chunk's view
+// (contact_stage.cpp; the disc-pair kernels call it first).
+PairScatter begin_block_chunk(World& w, std::size_t chunk);
+
 }  // namespace dem

@@ -10,15 +10,15 @@
 namespace dem {
 
 namespace {
-constexpr std::size_t kBlockChunk = 4096;
 
-// Runs f(k) -> dissipated power for every block in fixed chunks; returns the total (W),
+// Runs f(k) -> dissipated power for every block in the fixed block chunks (kBlockChunk,
+// contact/pair_scatter.hpp); returns the total (W),
 // summed chunk by chunk so the result does not depend on the thread count.
 template <class F>
 double chunked_power(std::size_t n, F&& f) {
   const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>((n + kBlockChunk - 1) / kBlockChunk);
   std::vector<double> part(chunks, 0.0);
-#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > kParallelBlocks)
+#pragma omp parallel for schedule(static) if (static_cast <std::ptrdiff_t>(n) > kParallelBlocks)
   for (std::ptrdiff_t c = 0; c < chunks; ++c) {
     double s = 0.0;
     const std::size_t e = std::min(n, (c + 1) * kBlockChunk);
@@ -30,7 +30,9 @@ double chunked_power(std::size_t n, F&& f) {
   return total;
 }
 
-inline double sgn(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+inline double sgn(double v) {
+  return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
+}
 
 // Power of a damping force (dx, dy, dt_) on block k at the step's instant: velocity Verlet
 // applies the force half a kick either side of it, so its work over the step is the force
@@ -82,8 +84,10 @@ void AdaptiveDamping::run(World& w) {
   if (w.s.last_kinetic >= 0.0) {
     const double rate = std::abs(0.5 * two_ke - w.s.last_kinetic) / w.dt;  // |dE_k/dt|
     const double power = c * two_ke;
-    if (power < ratio_ * rate) c = std::min(c_max, std::max(c * 1.05, 1e-3 / w.critical_dt));
-    else c *= 0.95;
+    if (power < ratio_ * rate)
+      c = std::min(c_max, std::max(c * 1.05, 1e-3 / w.critical_dt));
+    else
+      c *= 0.95;
   }
   w.s.last_kinetic = 0.5 * two_ke;
   const double cc = c, h = 0.5 * w.dt;
