@@ -1,7 +1,7 @@
 // bench_scaling: particle-steps per second versus the number of discs (issue #8: within 20 %
 // from 10,000 to 1,000,000 discs), and bytes per disc.
-// Usage: bench_scaling [steps=600] [max_n=1000000] [threads=1] [--csv FILE] [--png FILE]
-//                      [--reorder K] [--shuffle] [--min N]
+// Usage: bench_scaling [steps=100] [max_n=1000000] [threads=1] [--rounds R=3] [--csv FILE]
+//                      [--png FILE] [--reorder K] [--shuffle] [--min N]
 // Every pile is the same physical state: the settled 10,000-disc benchmark tile (bench/pile.hpp,
 // 100 x 100 discs) repeated side by side in one box, so a pile of N discs is N / 10,000 tiles
 // wide and 100 discs high (a pile 1,000 discs high would squeeze its bottom discs by 80 % of a
@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,14 +51,28 @@ dem::Scene tiled_pile(const dem::Scene& tile, int tiles, bool shuffle) {
 
 struct Row {
   int n;
-  double rate, bytes_per_disc, contacts_per_disc;
-  unsigned long long searches;
+  double rate, ratio, bytes_per_disc, contacts_per_disc, searches_per_1000;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+struct Pile {
+  int n = 0;
+  std::unique_ptr<dem::Simulation> sim;
+  std::vector<double> stage0;  // stage seconds before the timed rounds
+  std::vector<double> rates, ratios;
+  double seconds = 0.0;
+  unsigned long long steps = 0, searches = 0;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int steps = 600, max_n = 1000000, threads = 1, reorder = 0, min_n = 0;
+  int steps = 100, max_n = 1000000, threads = 1, reorder = 0, min_n = 0, rounds = 3;
   bool shuffle = false;
   std::string csv, png;
   int positional = 0;
@@ -69,6 +84,8 @@ int main(int argc, char** argv) {
       png = argv[++a];
     else if (k == "--reorder" && a + 1 < argc)
       reorder = std::atoi(argv[++a]);
+    else if (k == "--rounds" && a + 1 < argc)
+      rounds = std::max(1, std::atoi(argv[++a]));
     else if (k == "--shuffle")
       shuffle = true;
     else if (k == "--min" && a + 1 < argc)
@@ -81,16 +98,18 @@ int main(int argc, char** argv) {
       threads = std::atoi(argv[a]), ++positional;
     else {
       std::fprintf(stderr,
-                   "usage: bench_scaling [steps] [max_n] [threads] [--csv F] [--png F] [--reorder "
-                   "K] [--shuffle]\n");
+                   "usage: bench_scaling [steps] [max_n] [threads] [--rounds R] [--csv F] [--png "
+                   "F] [--reorder K] [--shuffle] [--min N]\n");
       return 2;
     }
   }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const dem::Scene tile = bench::settled_pile(10000);
-  std::vector<Row> rows;
-  std::printf("%9s %7s %9s %12s %9s %11s %11s\n", "discs", "steps", "seconds", "M p-steps/s",
-              "vs 10k", "B/disc", "contacts/N");
+  // Every pile is built first and kept; then each round runs every pile for the same `steps`
+  // steps (the same stretch of the same physics at every size), one after the other, and the
+  // rates of one round are compared with each other: this machine's speed drifts over minutes,
+  // so piles timed minutes apart would not compare.
+  std::vector<Pile> piles;
   for (int tiles : {1, 4, 10, 25, 50, 100}) {
     const int n = tiles * 10000;
     if (n > max_n) break;
@@ -99,36 +118,62 @@ int main(int argc, char** argv) {
     s.settings.reorder_every = reorder;
     dem::SimulationOptions opt;
     opt.threads = threads;
-    dem::Simulation sim(std::move(s), opt);
-    sim.run(100);  // the seams between tiles settle; the first searches and allocations
-    const auto searches0 = sim.searches();
-    std::vector<double> before;
-    for (const auto& st : sim.profile()) before.push_back(st.seconds);
-    const auto t0 = std::chrono::steady_clock::now();
-    sim.run(steps);
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    Row r{n, n * 1.0 * steps / secs, sim.memory_bytes() / static_cast<double>(n),
-          sim.contact_count() / static_cast<double>(n), sim.searches() - searches0};
+    Pile p;
+    p.n = n;
+    p.sim = std::make_unique<dem::Simulation>(std::move(s), opt);
+    p.sim->run(100);  // the seams between tiles settle; the first searches and allocations
+    for (const auto& st : p.sim->profile()) p.stage0.push_back(st.seconds);
+    piles.push_back(std::move(p));
+  }
+  if (piles.empty()) return 0;
+  std::printf("%d rounds of %d steps of every pile\n", rounds, steps);
+  for (int r = 0; r < rounds; ++r) {
+    std::printf("round %d:", r + 1);
+    for (Pile& p : piles) {
+      const int k = steps;
+      const auto searches0 = p.sim->searches();
+      const auto t0 = std::chrono::steady_clock::now();
+      p.sim->run(k);
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      p.seconds += secs, p.steps += k, p.searches += p.sim->searches() - searches0;
+      p.rates.push_back(p.n * 1.0 * k / secs);
+      p.ratios.push_back(p.rates.back() / piles[0].rates.back());
+      std::printf(" %.2f", p.rates.back() / 1e6);
+    }
+    std::printf(" M p-steps/s\n");
+  }
+  std::printf("%9s %12s %14s %9s %11s %11s %15s\n", "discs", "steps", "M p-steps/s", "vs 10k",
+              "B/disc", "contacts/N", "searches/1000");
+  std::vector<Row> rows;
+  for (Pile& p : piles) {
+    Row r{p.n,
+          median(p.rates),
+          median(p.ratios),
+          p.sim->memory_bytes() / static_cast<double>(p.n),
+          p.sim->contact_count() / static_cast<double>(p.n),
+          1000.0 * p.searches / p.steps};
     rows.push_back(r);
-    const auto prof = sim.profile();
+    const auto prof = p.sim->profile();
     std::string stages;
     for (std::size_t k = 0; k < prof.size(); ++k) {
       char part[96];
       std::snprintf(part, sizeof part, " %s %.1f%%", prof[k].name.c_str(),
-                    100.0 * (prof[k].seconds - before[k]) / secs);
+                    100.0 * (prof[k].seconds - p.stage0[k]) / p.seconds);
       stages += part;
     }
-    std::printf("%9d %7d %9.3f %12.2f %9.3f %11.0f %11.3f   stages:%s\n", n, steps, secs,
-                r.rate / 1e6, r.rate / rows[0].rate, r.bytes_per_disc, r.contacts_per_disc,
+    std::printf("%9d %12llu %14.2f %9.3f %11.0f %11.3f %15.1f   stages:%s\n", p.n, p.steps,
+                r.rate / 1e6, r.ratio, r.bytes_per_disc, r.contacts_per_disc, r.searches_per_1000,
                 stages.c_str());
   }
+  std::printf("(medians over the rounds; 'vs 10k' is the median of each round's ratio)\n");
   if (!csv.empty()) {
     std::ofstream o(csv);
-    o << "discs,particle_steps_per_s,ratio_to_first,bytes_per_disc,contacts_per_disc,searches\n";
+    o << "discs,particle_steps_per_s,ratio_to_first,bytes_per_disc,contacts_per_disc,"
+         "searches_per_1000_steps\n";
     for (const Row& r : rows)
-      o << r.n << ',' << r.rate << ',' << r.rate / rows[0].rate << ',' << r.bytes_per_disc << ','
-        << r.contacts_per_disc << ',' << r.searches << '\n';
+      o << r.n << ',' << r.rate << ',' << r.ratio << ',' << r.bytes_per_disc << ','
+        << r.contacts_per_disc << ',' << r.searches_per_1000 << '\n';
   }
 #ifdef SAND_BENCH_PLOTS
   if (!png.empty()) {

@@ -232,6 +232,8 @@ void Simulation::build(State* restored) {
         throw SceneError("checkpoint: a wall contact does not match the walls or the blocks",
                          "checkpoint");
   }
+  if (restored)  // the merge copies a kept pair's dashpot: none may come from the file
+    refresh_dashpots(w.s.pairs, w.s.blocks.inv_mass, w.s.blocks.material, w.table);
   w.search = make_search(sc.settings.search);
   run_search(w);
 
@@ -579,13 +581,18 @@ std::size_t Simulation::memory_bytes() const {
   });
   const BlockPairs& P = w.s.pairs;
   bytes += P.i.capacity() * (4 + 4 + 8 * 3 + 1) + P.mr.capacity() * 8;
+  const BlockPairs& S = w.spare_pairs;  // the merge's scratch: the previous search's list
+  bytes += S.i.capacity() * (4 + 4 + 8 * 3 + 1) + S.mr.capacity() * 8;
+  bytes += (w.stiffness_sum.capacity() + w.search_x.capacity() + w.search_y.capacity()) * 8;
   bytes += w.hot.capacity() * sizeof(HotBlock);
   bytes += w.s.wall_contacts.block.capacity() * (5 * 4 + 10 * 8 + 1);
   bytes += w.incidence.wall_offset.capacity() * 4;
   bytes +=
       w.pair_sums.capacity() * sizeof(BlockForce) + w.pair_chunk.capacity() * sizeof(std::size_t);
   for (const auto& f : w.foreign) bytes += f.capacity() * sizeof(ForeignForce);
-  bytes += (w.candidates.block_pairs.capacity() + w.candidates.wall_pairs.capacity()) * 8;
+  bytes += (w.candidates.block_pairs.capacity() + w.candidates.wall_pairs.capacity() +
+            w.candidates.scratch.capacity()) *
+           8;
   bytes += w.s.poly_pairs.i.capacity() * (4 + 4 + 8 * 13 + 1) +
            w.s.poly_walls.block.capacity() * (5 * 4 + 13 * 8 + 1);
   bytes += w.s.shapes.local.capacity() * sizeof(Vec2) + w.s.shapes.offset.capacity() * 4;

@@ -62,9 +62,14 @@ struct World {
   double r_max = 0.0, r_min = 0.0;   // m
   std::unique_ptr<Search> search;
   Candidates candidates;
+  BlockPairs spare_pairs;             // the merge's scratch (contact_lists.hpp), reused
+  std::vector<double> stiffness_sum;  // contact_critical_dt's scratch, reused
   Incidence incidence;
   bool need_search = true;
-  double travel = 0.0;  // m, bound on any block's displacement since the last search
+  // Since the last search: the walls' travel (m, the fastest moving wall's speed times the time)
+  // and the largest displacement of a block from its position then (search_x, search_y).
+  double travel = 0.0, moved = 0.0;
+  std::vector<double> search_x, search_y;  // m, the blocks' positions at the last search
   std::uint64_t searches = 0;
   int threads = 1;
   double step_dissipated = 0.0;  // J, this step (adaptive damping reads it)

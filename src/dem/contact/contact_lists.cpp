@@ -1,15 +1,20 @@
 #include "contact/contact_lists.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "contact/pair_params.hpp"
 
 namespace dem {
 
 void BlockPairs::resize(std::size_t n) {
-  i.resize(n), j.resize(n), ft.resize(n), cn.resize(n), active.resize(n);
-  fn.resize(n);
-  if (rolling_history) mr.resize(n);
+  // A list reused from search to search grows by an eighth, not by doubling (vector::resize's
+  // own growth): the lists' sizes change by a few pairs at a time.
+  for_each_array([&](auto& a) {
+    if (static_cast<const void*>(&a) == &mr && !rolling_history) return;
+    if (n > a.capacity()) a.reserve(n + n / 8);
+    a.resize(n);
+  });
 }
 
 void WallContacts::resize(std::size_t n) {
@@ -31,10 +36,17 @@ double dashpot(const PairParams& pp, double inv_m_sum) {
 }
 }  // namespace
 
-double merge_block_pairs(BlockPairs& pairs, const std::vector<std::uint64_t>& cand,
+void refresh_dashpots(BlockPairs& pairs, const std::vector<double>& inv_mass,
+                      const std::vector<std::uint16_t>& mat, const PairTable& table) {
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const std::int32_t a = pairs.i[p], b = pairs.j[p];
+    pairs.cn[p] = dashpot(table(mat[a], mat[b]), inv_mass[a] + inv_mass[b]);
+  }
+}
+
+double merge_block_pairs(BlockPairs& pairs, BlockPairs& out, const std::vector<std::uint64_t>& cand,
                          const std::vector<double>& inv_mass, const std::vector<std::uint16_t>& mat,
                          const PairTable& table) {
-  BlockPairs out;
   out.rolling_history = pairs.rolling_history;
   out.resize(cand.size());
   double dropped = 0.0;
@@ -49,8 +61,10 @@ double merge_block_pairs(BlockPairs& pairs, const std::vector<std::uint64_t>& ca
       ++o;
     }
     out.i[k] = a, out.j[k] = b;
-    out.cn[k] = dashpot(table(mat[a], mat[b]), inv_mass[a] + inv_mass[b]);
     const bool kept = o < pairs.size() && pairs.i[o] == a && pairs.j[o] == b;
+    // A kept pair's dashpot is the same two blocks' (masses and materials are fixed at a block's
+    // creation): copied, not recomputed (a table look-up and a square root per pair).
+    out.cn[k] = kept ? pairs.cn[o] : dashpot(table(mat[a], mat[b]), inv_mass[a] + inv_mass[b]);
     out.ft[k] = kept ? pairs.ft[o] : 0.0;
     out.active[k] = kept ? pairs.active[o] : 0;
     out.fn[k] = kept ? pairs.fn[o] : 0.0;
@@ -60,7 +74,7 @@ double merge_block_pairs(BlockPairs& pairs, const std::vector<std::uint64_t>& ca
   for (; o < pairs.size(); ++o)
     if (pairs.active[o])
       dropped += 0.5 * pairs.ft[o] * pairs.ft[o] / table(mat[pairs.i[o]], mat[pairs.j[o]]).kt;
-  pairs = std::move(out);
+  std::swap(pairs, out);  // the old list's storage is the next merge's scratch
   return dropped;
 }
 

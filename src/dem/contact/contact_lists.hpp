@@ -74,11 +74,18 @@ struct Incidence {
   void build(const WallContacts& w, std::size_t n_blocks);
 };
 
-// Replace `pairs` by the candidates, carrying history of pairs present in both.
+// Replace `pairs` by the candidates, carrying history of pairs present in both. `scratch` is
+// written and swapped in (it returns holding the old list): kept between searches, its storage
+// is reused, so a search faults in no fresh pages (at 1e6 discs the lists are ~30 MB).
 // Returns the tangential strain energy (J) of active contacts that were dropped.
-double merge_block_pairs(BlockPairs& pairs, const std::vector<std::uint64_t>& candidates,
+double merge_block_pairs(BlockPairs& pairs, BlockPairs& scratch,
+                         const std::vector<std::uint64_t>& candidates,
                          const std::vector<double>& inv_mass, const std::vector<std::uint16_t>& mat,
                          const struct PairTable& table);
+// Recomputes every pair's dashpot coefficient from the blocks (the merge copies a kept pair's):
+// for lists that come from outside, a checkpoint.
+void refresh_dashpots(BlockPairs& pairs, const std::vector<double>& inv_mass,
+                      const std::vector<std::uint16_t>& mat, const struct PairTable& table);
 double merge_wall_contacts(WallContacts& wc, const std::vector<std::uint64_t>& candidates,
                            const WallPieces& walls, const std::vector<double>& inv_mass,
                            const std::vector<std::uint16_t>& mat, const struct PairTable& table);

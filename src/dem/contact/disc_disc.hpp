@@ -27,6 +27,13 @@ struct KernelEnergy {
   int contacts = 0;
 };
 
+// Pairs ahead whose partner j is prefetched: i and the pair arrays stream in order, but j's hot
+// record and force sum lie a row of the pile further on, and once the pile is far out of cache
+// (1e6 discs: 500 MB) the hardware does not fetch them in time. Measured with
+// bench_scaling 100 1000000 --rounds 3, two alternating runs each: 1e6 / 1e4 ratio 0.80-0.81
+// without, 0.87-0.94 with.
+inline constexpr std::size_t kPrefetchPairs = 24;
+
 template <bool kDashpot, bool kFriction, bool kOneMaterial, bool kRolling = false,
           bool kCohesion = false>
 void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
@@ -37,6 +44,11 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
   int contacts = 0;
   for (std::size_t p = begin; p < end; ++p) {
     const int i = P.i[p], j = P.j[p];
+    if (p + kPrefetchPairs < end) {  // j of a pair a little ahead (kPrefetchPairs)
+      const int jf = P.j[p + kPrefetchPairs];
+      __builtin_prefetch(&hot[jf]);
+      __builtin_prefetch(out.acc + jf, 1);
+    }
     const HotBlock &a = hot[i], &b = hot[j];
     const double dx = b.x - a.x, dy = b.y - a.y;
     const double rsum = a.radius + b.radius;

@@ -28,12 +28,13 @@ void MovingWalls::run(World& w) {
     vmax = std::max(vmax, norm(v));
   }
   w.travel += vmax * w.dt;
-  if (w.travel > 0.5 * w.margin) w.need_search = true;
+  if (!(w.moved + w.travel <= 0.5 * w.margin)) w.need_search = true;
 }
 
 void TimedWalls::run(World& w) {
   for (std::size_t id = 0; id < w.walls.wall_remove_at.size(); ++id)
-    if (w.s.wall_alive[id] && w.s.time >= w.walls.wall_remove_at[id]) kill_wall(w, static_cast<int>(id));
+    if (w.s.wall_alive[id] && w.s.time >= w.walls.wall_remove_at[id])
+      kill_wall(w, static_cast<int>(id));
 }
 
 void kill_wall(World& w, int id) {

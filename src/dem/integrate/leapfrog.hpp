@@ -4,8 +4,9 @@
 //   kick:  v += F/m dt/2                     (v synchronised with x again)
 // Rationale: second order, symplectic for conservative forces, and positions, velocities and
 // forces are synchronised at the end of every step, so energies, checkpoints and edits between
-// steps see one consistent state. The drift also bounds how far any block has travelled since
-// the last search (the fastest block consumes the search margin). The kick checks that every
+// steps see one consistent state. The drift also measures how far the farthest block has moved
+// from where the last search saw it (more than half the margin: a new search). The kick checks
+// that every
 // value stayed finite and names the first block that did not.
 #pragma once
 #include "stage.hpp"

@@ -8,25 +8,34 @@
 namespace dem {
 
 std::size_t NbsSearch::memory_bytes() const {
-  return keyed_.capacity() * 8 + tmp_.capacity() * 8 + order_.capacity() * 4 +
-         cells_.capacity() * sizeof(Cell);
+  return keyed_.capacity() * 8 + tmp_.capacity() * 8 + pts_.capacity() * sizeof(WalkBlock) +
+         start_.capacity() * 4 + cells_.capacity() * sizeof(Cell);
 }
 
 namespace {
-// Stable LSD radix sort of 64-bit values on the bits [0, bits), 16 bits a pass.
+// Stable LSD radix sort of 64-bit values on the bits [0, bits), 11 bits a pass: 2,048 buckets
+// keep the scatter's write positions in L1 (65,536 buckets miss on every write at 1e6 keys).
+constexpr int kRadixBits = 11;
+// Scratch that is reused from search to search grows by an eighth, not by doubling.
+template <class V>
+void grow_to(V& v, std::size_t n) {
+  if (n > v.capacity()) v.reserve(n + n / 8);
+  v.resize(n);
+}
 void radix_sort(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp, int bits) {
-  tmp.resize(v.size());
-  std::vector<std::uint32_t> count(65536);
-  for (int shift = 0; shift < bits; shift += 16) {
-    std::fill(count.begin(), count.end(), 0u);
-    for (std::uint64_t k : v) ++count[(k >> shift) & 0xffff];
+  grow_to(tmp, v.size());
+  std::uint32_t count[1u << kRadixBits];
+  constexpr std::uint64_t mask = (1u << kRadixBits) - 1;
+  for (int shift = 0; shift < bits; shift += kRadixBits) {
+    std::fill(std::begin(count), std::end(count), 0u);
+    for (std::uint64_t k : v) ++count[(k >> shift) & mask];
     std::uint32_t sum = 0;
     for (std::uint32_t& c : count) {
       const std::uint32_t n = c;
       c = sum;
       sum += n;
     }
-    for (std::uint64_t k : v) tmp[count[(k >> shift) & 0xffff]++] = k;
+    for (std::uint64_t k : v) tmp[count[(k >> shift) & mask]++] = k;
     v.swap(tmp);
   }
 }
@@ -34,16 +43,21 @@ void radix_sort(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp, 
 // insertion. O(pairs + blocks), and when the blocks are numbered in space (re-ordering, or a
 // generator's rows) the scatter writes nearly in order: a radix sort's 65536-bucket scatter
 // misses the cache on every write once the pairs outgrow it (millions of discs).
-void sort_by_first_block(std::vector<std::uint64_t>& keys, std::size_t n_blocks) {
-  if (keys.size() < 4096) {
-    std::sort(keys.begin(), keys.end());
+// Reads keys[0, m) and writes them sorted into `sorted`; `start` is scratch kept from search
+// to search (no fresh pages to fault in).
+void sort_by_first_block(const std::uint64_t* keys, std::size_t m, std::size_t n_blocks,
+                         std::vector<std::uint32_t>& start, std::vector<std::uint64_t>& sorted) {
+  if (m < 4096) {
+    sorted.assign(keys, keys + m);
+    std::sort(sorted.begin(), sorted.end());
     return;
   }
-  std::vector<std::uint32_t> start(n_blocks + 1, 0);  // transient, as std::sort's own would be
-  for (std::uint64_t k : keys) ++start[key_hi(k) + 1];
+  grow_to(sorted, m);
+  grow_to(start, n_blocks + 1);
+  std::fill(start.begin(), start.end(), 0u);
+  for (std::size_t k = 0; k < m; ++k) ++start[key_hi(keys[k]) + 1];
   for (std::size_t b = 0; b < n_blocks; ++b) start[b + 1] += start[b];
-  std::vector<std::uint64_t> sorted(keys.size());
-  for (std::uint64_t k : keys) sorted[start[key_hi(k)]++] = k;
+  for (std::size_t k = 0; k < m; ++k) sorted[start[key_hi(keys[k])]++] = keys[k];
   // start[b] is now the end of b's run (the start of b + 1's).
   std::size_t begin = 0;
   for (std::size_t b = 0; b < n_blocks; ++b) {
@@ -53,12 +67,28 @@ void sort_by_first_block(std::vector<std::uint64_t>& keys, std::size_t n_blocks)
         std::swap(sorted[q - 1], sorted[q]);
     begin = end;
   }
-  keys.swap(sorted);
+}
+
+// A cell's place in the walk: (band, row, column within the band), from its row and column
+// (truncated to 32 bits, as the cell keys always were).
+constexpr int kBandBits = NbsSearch::kBandBits;
+inline std::uint64_t walk_key(std::uint64_t row, std::uint64_t col) {
+  const std::uint64_t r = static_cast<std::uint32_t>(row), c = static_cast<std::uint32_t>(col);
+  return (c >> kBandBits) << (32 + kBandBits) | r << kBandBits | (c & ((1u << kBandBits) - 1));
+}
+inline std::uint32_t cell_row(std::uint64_t key) {
+  return static_cast<std::uint32_t>(key >> kBandBits);
+}
+inline std::uint32_t cell_band(std::uint64_t key) {
+  return static_cast<std::uint32_t>(key >> (32 + kBandBits));
+}
+inline std::uint32_t cell_col(std::uint64_t key) {
+  return cell_band(key) << kBandBits | static_cast<std::uint32_t>(key & ((1u << kBandBits) - 1));
 }
 
 int bits_for(std::uint64_t max_value) {
   int b = 0;
-  while (b < 64 && (max_value >> b) != 0) b += 16;
+  while (b < 64 && (max_value >> b) != 0) b += kRadixBits;
   return b;
 }
 }  // namespace
@@ -68,110 +98,176 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   cells_.clear();
   if (in.n == 0) return;
   const CellFrame f = CellFrame::fit(in);
-  // Pack (row, column, block) into one 64-bit word: block in the low bits, then column, then
-  // row. The widths adapt to the numbers present so one radix sort orders rows, then columns.
+  // Cells are walked band by band (kBandCells columns wide), row by row within a band, so the
+  // blocks a walk touches stay within a band's width whatever the domain's (nbs.hpp).
+  // Pack (band, row, column within the band, block) into one 64-bit word, block in the low
+  // bits; the widths adapt to the numbers present so one radix sort orders them all.
   int bb = 1;
   while ((std::uint64_t{1} << bb) < in.n) ++bb;
   int bc = 1;
   while ((std::int64_t{1} << bc) < f.ncx) ++bc;
   int br = 1;
   while ((std::int64_t{1} << br) < f.ncy) ++br;
-  const bool packed = bb + bc + br <= 64;
-  keyed_.resize(in.n);
-  for (std::size_t a = 0; a < in.n; ++a) {
-    const std::uint64_t cy = f.row(in.y[a]), cx = f.col(in.x[a]);
-    keyed_[a] = packed ? (((cy << bc) | cx) << bb) | a : 0;
+  const int bs = std::min(bc, kBandBits);                          // column-within-band bits
+  const bool packed = bb + bc + br <= 64 && bc <= 32 && br <= 32;  // as walk_key's fields
+  grow_to(keyed_, in.n);
+  if (packed) {
+    const std::uint64_t in_band = (std::uint64_t{1} << bs) - 1;
+    for (std::size_t a = 0; a < in.n; ++a) {
+      const std::uint64_t cy = f.row(in.y[a]), cx = f.col(in.x[a]);
+      keyed_[a] = (((((cx >> bs) << br | cy) << bs) | (cx & in_band)) << bb) | a;
+    }
   }
-  if (packed && in.n < 4096) {  // small: a comparison sort beats 65536-bucket passes
+  if (packed && in.n < 4096) {  // small: a comparison sort beats the radix passes
     std::sort(keyed_.begin(), keyed_.end());
   } else if (packed) {
-    radix_sort(
-        keyed_, tmp_,
-        bits_for(
-            ((static_cast<std::uint64_t>(f.ncy - 1) << bc | static_cast<std::uint64_t>(f.ncx - 1))
-             << bb) |
-            ((std::uint64_t{1} << bb) - 1)));
-  } else {  // astronomically spread blocks: fall back to a comparison sort on (row, col, id)
+    const std::uint64_t top =
+        static_cast<std::uint64_t>(f.ncx - 1) >> bs << br | static_cast<std::uint64_t>(f.ncy - 1);
+    radix_sort(keyed_, tmp_,
+               bits_for((((top << bs) | ((std::uint64_t{1} << bs) - 1)) << bb) |
+                        ((std::uint64_t{1} << bb) - 1)));
+  } else {  // astronomically spread blocks: fall back to a comparison sort on (walk key, id)
     std::vector<std::uint32_t> idx(in.n);
     for (std::size_t a = 0; a < in.n; ++a) idx[a] = static_cast<std::uint32_t>(a);
     std::sort(idx.begin(), idx.end(), [&](std::uint32_t p, std::uint32_t q) {
-      const auto kp = std::make_tuple(f.row(in.y[p]), f.col(in.x[p]), p);
-      const auto kq = std::make_tuple(f.row(in.y[q]), f.col(in.x[q]), q);
-      return kp < kq;
+      const std::uint64_t kp = walk_key(f.row(in.y[p]), f.col(in.x[p]));
+      const std::uint64_t kq = walk_key(f.row(in.y[q]), f.col(in.x[q]));
+      return kp < kq || (kp == kq && p < q);
     });
     bb = 32;
     for (std::size_t a = 0; a < in.n; ++a) keyed_[a] = idx[a];
   }
   const std::uint64_t block_mask = (bb >= 64) ? ~0ull : ((std::uint64_t{1} << bb) - 1);
-  order_.resize(in.n);
-  auto cell_key = [&](std::uint32_t a) {
-    return (static_cast<std::uint64_t>(f.row(in.y[a])) << 32) |
-           static_cast<std::uint64_t>(f.col(in.x[a]));
-  };
+  grow_to(pts_, in.n);
+  // The cells, and the blocks copied in walk order (the walk then reads them in sequence). A
+  // packed key holds the cell: (band << br | row) << bs | column within the band.
+  const std::uint64_t row_mask = (std::uint64_t{1} << br) - 1, cib_mask = (1u << bs) - 1;
   for (std::size_t k = 0; k < in.n; ++k) {
     const std::uint32_t a = static_cast<std::uint32_t>(keyed_[k] & block_mask);
-    order_[k] = a;
-    const std::uint64_t ck = cell_key(a);
+    pts_[k] = {in.x[a], in.y[a], in.r[a], a};
+    std::uint64_t ck;
+    if (packed) {
+      const std::uint64_t v = keyed_[k] >> bb;
+      ck = (v >> (br + bs)) << (32 + kBandBits) | ((v >> bs) & row_mask) << kBandBits |
+           (v & cib_mask);
+    } else {
+      ck = walk_key(f.row(in.y[a]), f.col(in.x[a]));
+    }
     if (cells_.empty() || cells_.back().key != ck)
       cells_.push_back({ck, static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k + 1)});
     else
       cells_.back().end = static_cast<std::uint32_t>(k + 1);
   }
 
-  auto test_cells = [&](const Cell& c, const Cell& d) {
-    for (std::uint32_t p = c.begin; p < c.end; ++p)
-      for (std::uint32_t q = d.begin; q < d.end; ++q) {
-        const std::uint32_t a = order_[p], b = order_[q];
-        if (near_pair(in, a, b)) out.block_pairs.push_back(a < b ? pair_key(a, b) : pair_key(b, a));
-      }
+  // Pairs are written without a branch (the test's outcome is close to random) into the
+  // candidates' scratch, then sorted into block_pairs.
+  std::vector<std::uint64_t>& found = out.scratch;
+  std::size_t m = 0;
+  const double margin = in.margin;
+  auto room = [&](std::size_t more) {
+    if (m + more > found.size()) found.resize(std::max(found.size() + found.size() / 2, m + more));
   };
-  // Walk the cells row by row; `lower` points into the row below and only moves forward.
-  std::size_t row_begin = 0;             // first cell of the current row
-  std::size_t lower = 0, lower_end = 0;  // cells of row - 1 (empty range if that row is empty)
+  auto emit = [&](const WalkBlock& A, const WalkBlock& B) {
+    const double dx = B.x - A.x, dy = B.y - A.y;  // as near_pair (search.hpp)
+    const double reach = A.r + B.r + margin;
+    found[m] = A.id < B.id ? pair_key(A.id, B.id) : pair_key(B.id, A.id);
+    m += dx * dx + dy * dy < reach * reach;
+  };
+  const WalkBlock* P = pts_.data();
+  auto test_run = [&](const Cell& c, std::uint32_t begin, std::uint32_t end) {
+    room(std::size_t{c.end - c.begin} * (end - begin));
+    for (std::uint32_t p = c.begin; p < c.end; ++p)
+      for (std::uint32_t q = begin; q < end; ++q) emit(P[p], P[q]);
+  };
+  auto by_key = [](const Cell& c, std::uint64_t k) { return c.key < k; };
+  // The occupied cell (row, col) of a neighbouring band, or null. `finger` only moves forward
+  // (the queries of one band's walk come in increasing key order): no binary search, which at
+  // 1e6 blocks would miss the cache on most of its steps.
+  auto find_cell = [&](std::size_t& finger, std::uint32_t row, std::uint32_t col) -> const Cell* {
+    const std::uint64_t k = walk_key(row, col);
+    while (finger < cells_.size() && cells_[finger].key < k) ++finger;
+    return finger < cells_.size() && cells_[finger].key == k ? &cells_[finger] : nullptr;
+  };
+  // Walk the cells band by band, row by row; `lower` points into the band's row below and only
+  // moves forward. A cell at a band's edge finds its neighbours across the edge by key.
+  constexpr std::uint32_t last_in_band = (1u << kBandBits) - 1;
+  std::size_t row_begin = 0;             // first cell of the current (band, row)
+  std::size_t lower = 0, lower_end = 0;  // cells of (band, row - 1) (empty range if none)
+  std::size_t band_begin = 0;            // first cell of the current band
+  std::size_t left = 0, right = 0;       // fingers into the bands left and right of it
   for (std::size_t c = 0; c < cells_.size(); ++c) {
-    const std::uint32_t cy = key_hi(cells_[c].key), cx = key_lo(cells_[c].key);
-    if (c == 0 || key_hi(cells_[c - 1].key) != cy) {  // a new row starts
+    const std::uint64_t key = cells_[c].key;
+    const std::uint32_t cy = cell_row(key), cx = cell_col(key);
+    if (c == 0 || cell_band(cells_[c - 1].key) != cell_band(key)) {  // a new band
+      left = band_begin;  // the previous band's first cell
+      band_begin = right = c;
+    }
+    if (c == 0 || (cells_[c - 1].key >> kBandBits) != (key >> kBandBits)) {  // new (band, row)
       const std::size_t prev_begin = row_begin;
-      const bool have_prev = c > 0 && key_hi(cells_[c - 1].key) + 1 == cy;
+      const bool have_prev = c > 0 && (cells_[c - 1].key >> kBandBits) + 1 == (key >> kBandBits) &&
+                             cell_band(cells_[c - 1].key) == cell_band(key);
       row_begin = c;
       lower = have_prev ? prev_begin : c;
-      lower_end = have_prev ? c : c;
+      lower_end = c;
     }
     const Cell& cell = cells_[c];
-    for (std::uint32_t p = cell.begin; p < cell.end; ++p)  // within the cell
-      for (std::uint32_t q = p + 1; q < cell.end; ++q) {
-        const std::uint32_t a = order_[p], b = order_[q];
-        if (near_pair(in, a, b)) out.block_pairs.push_back(a < b ? pair_key(a, b) : pair_key(b, a));
-      }
-    if (c > row_begin && key_lo(cells_[c - 1].key) + 1 == cx) test_cells(cell, cells_[c - 1]);
-    while (lower < lower_end && key_lo(cells_[lower].key) + 1 < cx) ++lower;  // skip to cx - 1
-    for (std::size_t d = lower; d < lower_end && key_lo(cells_[d].key) <= cx + 1; ++d)
-      test_cells(cell, cells_[d]);
+    // The cell's earlier blocks and the whole left cell (the previous cell of the walk, when it
+    // is the left neighbour) are one run of pts_: each block against the run before it.
+    const std::uint32_t run =
+        c > row_begin && cell_col(cells_[c - 1].key) + 1 == cx ? cells_[c - 1].begin : cell.begin;
+    room(std::size_t{cell.end - run} * (cell.end - cell.begin));
+    for (std::uint32_t p = cell.begin; p < cell.end; ++p)
+      for (std::uint32_t q = run; q < p; ++q) emit(P[p], P[q]);
+    // Lower-left, lower and lower-right within the band: consecutive cells, one run of pts_.
+    while (lower < lower_end && cell_col(cells_[lower].key) + 1 < cx) ++lower;  // skip to cx - 1
+    std::size_t d = lower;
+    while (d < lower_end && cell_col(cells_[d].key) <= cx + 1) ++d;
+    if (d > lower) test_run(cell, cells_[lower].begin, cells_[d - 1].end);
+    // Across the band's edges, by key.
+    const std::uint32_t in_band = cx & last_in_band;
+    if (in_band == 0 && cx > 0) {  // lower left, then left (increasing keys)
+      if (cy > 0)
+        if (const Cell* e = find_cell(left, cy - 1, cx - 1)) test_run(cell, e->begin, e->end);
+      if (const Cell* e = find_cell(left, cy, cx - 1)) test_run(cell, e->begin, e->end);
+    }
+    if (in_band == last_in_band && cy > 0 && cx + 1 != 0)  // lower right
+      if (const Cell* e = find_cell(right, cy - 1, cx + 1)) test_run(cell, e->begin, e->end);
   }
 
   if (in.walls && !in.walls->pieces.empty()) {
     // Each piece against the occupied cells of its bounding rectangle (grown by the reach of the
-    // largest block), row by row: a binary search finds the row's first occupied cell in range.
-    // Nothing is stored per covered cell, so a long floor under an empty stretch costs nothing.
+    // largest block), band by band and row by row: a binary search finds the first occupied cell
+    // in range. Nothing is stored per covered cell, so a long floor under empty ground costs
+    // nothing.
     const double reach = in.r_max + in.margin;
-    auto by_key = [](const Cell& c, std::uint64_t k) { return c.key < k; };
     for (std::size_t p = 0; p < in.walls->pieces.size(); ++p) {
       const WallPiece& piece = in.walls->pieces[p];
       CellRange cr;
       if (!f.range(piece.bounds(), reach, cr)) continue;
-      for (std::int64_t cy = cr.y0; cy <= cr.y1; ++cy) {
-        const std::uint64_t row = static_cast<std::uint64_t>(cy) << 32;
-        const std::uint64_t last = row | static_cast<std::uint64_t>(cr.x1);
+      // Occupied bands only: after one, jump to the next band that has a cell in range.
+      std::int64_t bx = cr.x0 >> kBandBits;
+      while (bx <= cr.x1 >> kBandBits) {
+        const std::int64_t x0 = std::max(cr.x0, bx << kBandBits);
+        const std::int64_t x1 = std::min(cr.x1, (bx << kBandBits) + last_in_band);
+        for (std::int64_t cy = cr.y0; cy <= cr.y1; ++cy) {
+          const std::uint64_t last = walk_key(static_cast<std::uint64_t>(cy), x1);
+          auto c = std::lower_bound(cells_.begin(), cells_.end(),
+                                    walk_key(static_cast<std::uint64_t>(cy), x0), by_key);
+          for (; c != cells_.end() && c->key <= last; ++c)
+            for (std::uint32_t q = c->begin; q < c->end; ++q)
+              if (near_piece(in, pts_[q].id, piece))
+                out.wall_pairs.push_back(pair_key(pts_[q].id, static_cast<std::uint32_t>(p)));
+        }
+        const std::int64_t next = (bx + 1) << kBandBits;
+        if (next > cr.x1 || next > 0xffffffffll) break;
         auto c = std::lower_bound(cells_.begin(), cells_.end(),
-                                  row | static_cast<std::uint64_t>(cr.x0), by_key);
-        for (; c != cells_.end() && c->key <= last; ++c)
-          for (std::uint32_t q = c->begin; q < c->end; ++q)
-            if (near_piece(in, order_[q], piece))
-              out.wall_pairs.push_back(pair_key(order_[q], static_cast<std::uint32_t>(p)));
+                                  walk_key(static_cast<std::uint64_t>(cr.y0), next), by_key);
+        if (c == cells_.end()) break;
+        bx = std::max<std::int64_t>(bx + 1, cell_band(c->key));
       }
     }
   }
-  sort_by_first_block(out.block_pairs, in.n);
+  sort_by_first_block(found.data(), m, in.n, start_, out.block_pairs);
   std::sort(out.wall_pairs.begin(), out.wall_pairs.end());
 }
 

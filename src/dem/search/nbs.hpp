@@ -5,10 +5,14 @@
 // the domain has rows and columns; we build the same row-then-column lists with a sort of the
 // blocks' (row, column) keys instead, and walk the lower row with a pointer that only advances
 // (still no binary search). Memory is then O(N) whatever the domain's size or the blocks'
-// spread: a run-out 1000 times longer than the pile costs no more memory. Walls: each piece is
-// matched with the occupied cells of its bounding rectangle (one binary search per row of the
-// rectangle; a piece's rectangle is at most a cell thick), so a long floor under empty ground
-// costs neither memory nor time.
+// spread: a run-out 1000 times longer than the pile costs no more memory. The columns are cut
+// into bands 32 cells wide, walked one after the other (rows within a band), so the blocks one
+// stretch of the walk touches sit within a band's width, not across a whole row of a 10,000-disc
+// wide pile; a cell on a band's edge finds its neighbours in the next band with a pointer that
+// only advances, too. The walk reads a copy of the blocks made in walk order and writes pairs
+// without a branch. Walls: each piece is matched with the occupied cells of its bounding
+// rectangle (one binary search per row and occupied band of the rectangle; a piece's rectangle
+// is at most a cell thick), so a long floor under empty ground costs neither memory nor time.
 #pragma once
 #include "search/search.hpp"
 
@@ -16,19 +20,27 @@ namespace dem {
 
 class NbsSearch final : public Search {
  public:
+  // Cells are walked in bands of 2^kBandBits columns (row by row within a band): the blocks a
+  // walk touches stay within a band's width, not a whole row of a wide domain.
+  static constexpr int kBandBits = 5;
   void find(const SearchInput& in, Candidates& out) override;
   std::size_t memory_bytes() const override;
   const char* name() const override { return "nbs"; }
 
  private:
   struct Cell {
-    std::uint64_t key;         // row << 32 | column
-    std::uint32_t begin, end;  // range in order_
+    std::uint64_t key;         // walk order: band, row, column within the band (nbs.cpp)
+    std::uint32_t begin, end;  // range in pts_
   };
   std::vector<std::uint64_t> keyed_;  // (cell key, block) sort buffer, stored as key*|block
   std::vector<std::uint64_t> tmp_;    // radix sort scratch
-  std::vector<std::uint32_t> order_;  // blocks in cell order
+  std::vector<std::uint32_t> start_;  // pair sort's counts
   std::vector<Cell> cells_;
+  struct WalkBlock {
+    double x, y, r;
+    std::uint32_t id;
+  };
+  std::vector<WalkBlock> pts_;  // the blocks in walk order, copied (the walk reads them in turn)
 };
 
 }  // namespace dem

@@ -19,22 +19,29 @@ struct SearchInput {
   const double* y = nullptr;
   const double* r = nullptr;  // m, (bounding) radius
   std::size_t n = 0;
-  double margin = 0.0;        // m, pairs closer than this (surface to surface) are candidates
-  double r_max = 0.0;         // m, largest radius
+  double margin = 0.0;  // m, pairs closer than this (surface to surface) are candidates
+  double r_max = 0.0;   // m, largest radius
   const WallPieces* walls = nullptr;
 };
 
 struct Candidates {
   std::vector<std::uint64_t> block_pairs;  // (i << 32 | j), i < j, ascending
   std::vector<std::uint64_t> wall_pairs;   // (block << 32 | piece), ascending
+  // A search's scratch about as long as block_pairs (NBS collects the pairs in it before
+  // sorting them), kept with the pairs so that its storage is reused from search to search.
+  std::vector<std::uint64_t> scratch;
   void clear() { block_pairs.clear(), wall_pairs.clear(); }
 };
 
 inline std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
   return (static_cast<std::uint64_t>(a) << 32) | b;
 }
-inline std::uint32_t key_hi(std::uint64_t k) { return static_cast<std::uint32_t>(k >> 32); }
-inline std::uint32_t key_lo(std::uint64_t k) { return static_cast<std::uint32_t>(k); }
+inline std::uint32_t key_hi(std::uint64_t k) {
+  return static_cast<std::uint32_t>(k >> 32);
+}
+inline std::uint32_t key_lo(std::uint64_t k) {
+  return static_cast<std::uint32_t>(k);
+}
 
 class Search {
  public:

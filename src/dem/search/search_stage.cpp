@@ -25,8 +25,8 @@ void run_search(World& w) {
            wp.end());
   // Pairs that involve a polygon go to their own lists (a disc-only scene skips this).
   if (w.polygons) split_candidates(w.candidates, B.kind, w.poly_candidates);
-  w.s.energy.dissipated +=
-      merge_block_pairs(w.s.pairs, w.candidates.block_pairs, B.inv_mass, B.material, w.table);
+  w.s.energy.dissipated += merge_block_pairs(w.s.pairs, w.spare_pairs, w.candidates.block_pairs,
+                                             B.inv_mass, B.material, w.table);
   w.s.energy.dissipated += merge_wall_contacts(w.s.wall_contacts, w.candidates.wall_pairs, w.walls,
                                                B.inv_mass, B.material, w.table);
   w.incidence.build(w.s.wall_contacts, B.size());
@@ -37,7 +37,9 @@ void run_search(World& w) {
                                               B, w.s.shapes, w.table);
     w.poly_incidence.build(w.s.poly_pairs, w.s.poly_walls, B.size());
   }
-  w.travel = 0.0;
+  w.travel = 0.0, w.moved = 0.0;
+  w.search_x.assign(B.x.begin(), B.x.end());
+  w.search_y.assign(B.y.begin(), B.y.end());
   w.need_search = false;
   ++w.searches;
   w.current_critical_dt = contact_critical_dt(w);
@@ -101,11 +103,12 @@ void add_polygon_stiffness(const World& w, std::vector<double>& s) {
 }
 }  // namespace
 
-double contact_critical_dt(const World& w) {
+double contact_critical_dt(World& w) {
   // omega_max^2 <= max_i sum_{contacts c of i} k_c |g_c|^2 (Cauchy-Schwarz on the scaled
   // stiffness matrix); |g|^2 = 1/m_i + 1/m_j (normal) and 1/m_i + R_i^2/I_i + ... (tangential).
   const BlockArrays& B = w.s.blocks;
-  std::vector<double> s(B.size(), 0.0);
+  std::vector<double>& s = w.stiffness_sum;
+  s.assign(B.size(), 0.0);
   auto rot = [&](int b) { return B.radius[b] * B.radius[b] * B.inv_inertia[b]; };
   for (std::size_t p = 0; p < w.s.pairs.size(); ++p) {
     const int i = w.s.pairs.i[p], j = w.s.pairs.j[p];

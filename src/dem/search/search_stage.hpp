@@ -12,7 +12,7 @@ class SearchStage final : public Stage {
   void run(World& w) override;
 };
 
-void run_search(World& w);                  // unconditionally
-double contact_critical_dt(const World& w);  // s, from the active contacts (inf if none)
+void run_search(World& w);             // unconditionally
+double contact_critical_dt(World& w);  // s, from the active contacts (inf if none)
 
 }  // namespace dem
