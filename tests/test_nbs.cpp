@@ -1,8 +1,10 @@
 // NBS finds exactly the candidate pairs that all-pairs (and the full grid) find, on random
 // polydisperse packings (radius ratio up to 3), with blocks on cell boundaries, blocks far
-// outside the initial region, and wall pieces of every orientation.
+// outside the initial region, wall pieces of every orientation, and across the column bands
+// NBS walks in; and the search runs again exactly when a block has moved half the margin.
+#include <algorithm>
 #include <catch2/catch.hpp>
-
+#include <cmath>
 #include <random>
 
 #include "helpers.hpp"
@@ -68,7 +70,8 @@ TEST_CASE("NBS equals all-pairs with blocks on cell boundaries and far away", "[
     c.x.push_back(k * cell - 0.0119), c.y.push_back((k % 7) * cell), c.r.push_back(0.002);
   }
   // A cluster far outside the region, and lone blocks farther still.
-  for (int k = 0; k < 30; ++k) c.x.push_back(50.0 + 0.004 * k), c.y.push_back(-20.0), c.r.push_back(0.0025);
+  for (int k = 0; k < 30; ++k)
+    c.x.push_back(50.0 + 0.004 * k), c.y.push_back(-20.0), c.r.push_back(0.0025);
   c.x.push_back(1e4), c.y.push_back(1e4), c.r.push_back(0.003);
   c.x.push_back(1e4 + 0.005), c.y.push_back(1e4), c.r.push_back(0.003);
   compare(c, margin, nullptr, false);
@@ -92,8 +95,8 @@ TEST_CASE("NBS maps wall pieces into cells exactly like all-pairs", "[nbs]") {
   Cloud c = random_cloud(11, 1200, 0.001, 0.003, 0.2);
   Scene s;
   s.add_material(test::material(2500, 1e5));
-  test::segment(s, {-0.05, -0.05}, {0.25, 0.27});   // long diagonal
-  test::segment(s, {0.0, 0.1}, {0.2, 0.1});         // horizontal through the cloud
+  test::segment(s, {-0.05, -0.05}, {0.25, 0.27});  // long diagonal
+  test::segment(s, {0.0, 0.1}, {0.2, 0.1});        // horizontal through the cloud
   test::polyline(s, {{0.02, 0.02}, {0.18, 0.03}, {0.19, 0.18}, {0.03, 0.17}}, true);
   WallSpec arc;
   arc.kind = WallKind::Arc;
@@ -105,4 +108,97 @@ TEST_CASE("NBS maps wall pieces into cells exactly like all-pairs", "[nbs]") {
   const double margin = 0.0005;
   const WallPieces wp = compile_walls(s.walls, 2 * 0.003 + margin, 0.001);
   compare(c, margin, &wp);
+}
+
+// NBS walks its cells in bands 32 columns wide (nbs.hpp): pairs and wall pieces across a band's
+// edge are found through the neighbouring band. The clouds above span fewer than 32 columns.
+TEST_CASE("NBS equals all-pairs across its column bands, with walls", "[nbs]") {
+  const double rmin = 0.001, rmax = 0.003, margin = 0.0005, cell = 2 * rmax + margin;
+  for (unsigned seed = 21; seed <= 24; ++seed) {
+    Cloud c = random_cloud(seed, 4000, rmin, rmax, 0.25);
+    for (double& x : c.x) x *= 8.0;  // 2 m x 0.25 m: ~300 columns, ~10 bands
+    // Blocks on and either side of band edges (the lowest block sits at x = 0: columns count
+    // from there), at every height.
+    c.x.push_back(-0.01), c.y.push_back(0.0), c.r.push_back(rmax);
+    for (int band = 1; band < 9; ++band)
+      for (int k = 0; k < 12; ++k) {
+        const double edge = -0.01 + 32 * band * cell, y = 0.02 * k;
+        c.x.push_back(edge), c.y.push_back(y), c.r.push_back(rmax);
+        c.x.push_back(edge - 0.0055), c.y.push_back(y + 0.004), c.r.push_back(0.0025);
+        c.x.push_back(edge + 0.0055), c.y.push_back(y - 0.004), c.r.push_back(0.0025);
+      }
+    Scene s;
+    s.add_material(test::material(2500, 1e5));
+    test::segment(s, {-0.02, -0.005}, {2.05, -0.005});  // one long floor piece across all bands
+    test::segment(s, {0.1, 0.3}, {1.9, 0.0});           // a slanted line across all bands
+    test::segment(s, {0.63, -0.01}, {0.63, 0.26});      // upright, near a band edge
+    const WallPieces wp = compile_walls(s.walls, cell, rmin);
+    compare(c, margin, &wp, false);
+  }
+}
+
+// The search runs again when a block is half the margin from where the last search saw it (a
+// pair closes by at most both blocks' displacements, so no contact can be missed), and only
+// then: the displacement is measured, not bounded by speed x time.
+TEST_CASE("a new search exactly when a block has moved half the margin", "[nbs][trigger]") {
+  Scene s;
+  s.add_material(test::material(2500, 1e5));
+  s.settings.gravity = {0.0, 0.0};
+  s.settings.margin = 2e-4;
+  test::disc(s, 0.0, 0.0, 0.001, {0.3, 0.4});  // 0.5 m/s, straight on: nothing in its way
+  test::disc(s, 0.0, 0.05, 0.001);
+  Simulation sim(s);
+  const double half = 0.5 * sim.margin();
+  const BlockArrays& B = sim.blocks();
+  double sx = B.x[0], sy = B.y[0];
+  std::uint64_t searches = sim.searches();
+  double longest = 0.0;  // the largest displacement from the last search's position seen
+  for (int k = 0; k < 2000; ++k) {
+    const double px = B.x[0], py = B.y[0];
+    sim.step();
+    const double d = std::hypot(B.x[0] - sx, B.y[0] - sy);
+    if (sim.searches() != searches) {  // searched this step: the block had moved > half
+      CHECK(std::hypot(px - sx, py - sy) <= half);  // ...this step, not before
+      sx = B.x[0], sy = B.y[0], searches = sim.searches();
+    } else {
+      CHECK(d <= half);
+      longest = std::max(longest, d);
+    }
+  }
+  // Each search comes at the first step past half the margin: every (half + one step's travel)
+  // at the most, every half at the least.
+  const double path = 0.5 * 2000 * sim.dt(), step = 0.5 * sim.dt();
+  CHECK(longest > half - step);  // the margin is used, not wasted
+  CHECK(sim.searches() >= static_cast<std::uint64_t>(path / (half + step)));
+  CHECK(sim.searches() <= static_cast<std::uint64_t>(path / half) + 2);
+}
+
+TEST_CASE("a disc rattling in place does not use up the search margin", "[nbs][trigger]") {
+  // A disc bouncing between two walls 0.02 mm further apart than its diameter: it travels many
+  // margins back and forth but never moves more than 0.02 mm from where it started.
+  Scene s;
+  s.add_material(test::material(2500, 1e5));
+  s.settings.gravity = {0.0, 0.0};
+  s.settings.margin = 2e-4;
+  const double r = 0.001, gap = 2e-5;
+  test::segment(s, {-r - 0.5 * gap, -0.01}, {-r - 0.5 * gap, 0.01});
+  test::segment(s, {r + 0.5 * gap, -0.01}, {r + 0.5 * gap, 0.01});
+  test::disc(s, 0.0, 0.0, r, {0.02, 0.0});  // bounces ~5 um deep: in free flight mostly
+  Simulation sim(s);
+  const std::uint64_t at_build = sim.searches();
+  const double e0 = sim.energy().total();
+  const BlockArrays& B = sim.blocks();
+  int reversals = 0;
+  double vx = B.vx[0], path = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    const double x = B.x[0];
+    sim.step();
+    path += std::abs(B.x[0] - x);
+    if ((B.vx[0] > 0) != (vx > 0)) ++reversals;
+    vx = B.vx[0];
+  }
+  REQUIRE(reversals >= 20);           // it really rattles...
+  REQUIRE(path > 20 * sim.margin());  // ...over many margins' worth of path
+  CHECK(sim.searches() == at_build);  // and the candidates it started with stay valid
+  CHECK(sim.energy().total() == Approx(e0).epsilon(1e-6));  // elastic walls: energy kept
 }
