@@ -67,7 +67,8 @@ struct World {
   Incidence incidence;
   bool need_search = true;
   // Since the last search: the walls' travel (m, the fastest moving wall's speed times the time)
-  // and the largest displacement of a block from its position then (search_x, search_y).
+  // and a bound on the largest displacement of a block from its position then (search_x,
+  // search_y; leapfrog.cpp measures it when the bound reaches half the margin).
   double travel = 0.0, moved = 0.0;
   std::vector<double> search_x, search_y;  // m, the blocks' positions at the last search
   std::uint64_t searches = 0;

@@ -20,28 +20,38 @@ void DriftStage::run(World& w) {
   double* om = B.spin.data();
   const double *fx = B.fx.data(), *fy = B.fy.data(), *tq = B.torque.data();
   const double *im = B.inv_mass.data(), *ii = B.inv_inertia.data();
-  // The search's candidates stay valid while no block is farther than half the margin from
-  // where the search saw it (a pair closes by at most both displacements). The displacement
-  // itself is measured, not bounded by the fastest speed times the time: a rattler bouncing in
-  // its cage, or a different block fastest at each step, does not use up the margin.
-  const bool tracked = w.search_x.size() == static_cast<std::size_t>(n);
-  const double *sx = w.search_x.data(), *sy = w.search_y.data();
-  double d2max = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : d2max) if (n > kParallelBlocks)
+  double vmax2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : vmax2) if (n > kParallelBlocks)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const double ux = vx[k] + fx[k] * im[k] * h, uy = vy[k] + fy[k] * im[k] * h;
     const double wk = om[k] + tq[k] * ii[k] * h;
     vx[k] = ux, vy[k] = uy, om[k] = wk;
     x[k] += ux * dt, y[k] += uy * dt, an[k] += wk * dt;
-    if (tracked) {
-      const double dx = x[k] - sx[k], dy = y[k] - sy[k];
-      const double d2 = dx * dx + dy * dy;
-      d2max = d2 > d2max ? d2 : d2max;
-    }
+    const double v2 = ux * ux + uy * uy;
+    vmax2 = v2 > vmax2 ? v2 : vmax2;
   }
-  w.moved = std::sqrt(d2max);
-  // NaN (a block gone non-finite: the kick names it) also asks for a search, harmlessly.
-  if (!tracked || !(w.moved + w.travel <= 0.5 * w.margin)) w.need_search = true;
+  // The search's candidates stay valid while no block is farther than half the margin from
+  // where the search saw it (a pair closes by at most both displacements). `moved` bounds that
+  // distance by the fastest speed times the time, at no cost; when the bound reaches half the
+  // margin, the displacements themselves are measured (one pass) and the bound restarts from
+  // the largest: a rattler bouncing in its cage, or a different block fastest at each step, does
+  // not use up the margin.
+  w.moved += std::sqrt(vmax2) * dt;
+  if (!(w.moved + w.travel <= 0.5 * w.margin)) {  // NaN too: the kick names the block
+    if (w.search_x.size() == static_cast<std::size_t>(n)) {
+      const double *sx = w.search_x.data(), *sy = w.search_y.data();
+      double d2max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : d2max) if (n > kParallelBlocks)
+      for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const double dx = x[k] - sx[k], dy = y[k] - sy[k];
+        const double d2 = dx * dx + dy * dy;
+        d2max = d2 > d2max ? d2 : d2max;
+      }
+      w.moved = std::sqrt(d2max);
+    }
+    if (!(w.moved + w.travel <= 0.5 * w.margin) || w.search_x.size() != static_cast<std::size_t>(n))
+      w.need_search = true;
+  }
   w.s.time += dt;
   w.s.steps += 1;
 }
