@@ -98,7 +98,7 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   cells_.clear();
   if (in.n == 0) return;
   const CellFrame f = CellFrame::fit(in);
-  // Cells are walked band by band (kBandCells columns wide), row by row within a band, so the
+  // Cells are walked band by band (2^kBandBits columns wide), row by row within a band, so the
   // blocks a walk touches stay within a band's width whatever the domain's (nbs.hpp).
   // Pack (band, row, column within the band, block) into one 64-bit word, block in the low
   // bits; the widths adapt to the numbers present so one radix sort orders them all.
