@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "args.hpp"
 #include "pile.hpp"
 #include "world.hpp"
 #ifdef SAND_BENCH_PLOTS
@@ -77,23 +78,15 @@ Row measure(const dem::Scene& pile, double widen, dem::SearchMethod m, int steps
 }  // namespace
 
 int main(int argc, char** argv) {
-  int n = 40000, steps = 2000, positional = 0;
+  int n = 40000, steps = 2000;
   std::string csv, png;
-  for (int a = 1; a < argc; ++a) {
-    const std::string k = argv[a];
-    if (k == "--csv" && a + 1 < argc)
-      csv = argv[++a];
-    else if (k == "--png" && a + 1 < argc)
-      png = argv[++a];
-    else if (positional == 0)
-      n = std::atoi(argv[a]), ++positional;
-    else if (positional == 1)
-      steps = std::atoi(argv[a]), ++positional;
-    else {
-      std::fprintf(stderr, "usage: bench_domain [N] [steps] [--csv F] [--png F]\n");
-      return 2;
-    }
-  }
+  if (!bench::Args("bench_domain [N] [steps] [--csv F] [--png F]")
+           .positional(n)
+           .positional(steps)
+           .option("--csv", csv)
+           .option("--png", png)
+           .parse(argc, argv))
+    return 2;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const dem::Scene pile = bench::settled_pile(n);
   std::vector<Row> rows;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "args.hpp"
 #include "pile.hpp"
 #include "world.hpp"
 #ifdef SAND_BENCH_PLOTS
@@ -54,12 +55,6 @@ struct Row {
   double rate, ratio, bytes_per_disc, contacts_per_disc, searches_per_1000;
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-}
-
 struct Pile {
   int n = 0;
   std::unique_ptr<dem::Simulation> sim;
@@ -75,34 +70,20 @@ int main(int argc, char** argv) {
   int steps = 100, max_n = 1000000, threads = 1, reorder = 0, min_n = 0, rounds = 3;
   bool shuffle = false;
   std::string csv, png;
-  int positional = 0;
-  for (int a = 1; a < argc; ++a) {
-    const std::string k = argv[a];
-    if (k == "--csv" && a + 1 < argc)
-      csv = argv[++a];
-    else if (k == "--png" && a + 1 < argc)
-      png = argv[++a];
-    else if (k == "--reorder" && a + 1 < argc)
-      reorder = std::atoi(argv[++a]);
-    else if (k == "--rounds" && a + 1 < argc)
-      rounds = std::max(1, std::atoi(argv[++a]));
-    else if (k == "--shuffle")
-      shuffle = true;
-    else if (k == "--min" && a + 1 < argc)
-      min_n = std::atoi(argv[++a]);
-    else if (positional == 0)
-      steps = std::atoi(argv[a]), ++positional;
-    else if (positional == 1)
-      max_n = std::atoi(argv[a]), ++positional;
-    else if (positional == 2)
-      threads = std::atoi(argv[a]), ++positional;
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_scaling [steps] [max_n] [threads] [--rounds R] [--csv F] [--png "
-                   "F] [--reorder K] [--shuffle] [--min N]\n");
-      return 2;
-    }
-  }
+  if (!bench::Args("bench_scaling [steps] [max_n] [threads] [--rounds R] [--csv F] [--png F] "
+                   "[--reorder K] [--shuffle] [--min N]")
+           .positional(steps)
+           .positional(max_n)
+           .positional(threads)
+           .option("--csv", csv)
+           .option("--png", png)
+           .option("--reorder", reorder)
+           .option("--rounds", rounds)
+           .flag("--shuffle", shuffle)
+           .option("--min", min_n)
+           .parse(argc, argv))
+    return 2;
+  rounds = std::max(1, rounds);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const dem::Scene tile = bench::settled_pile(10000);
   // Every pile is built first and kept; then each round runs every pile for the same `steps`
@@ -148,8 +129,8 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   for (Pile& p : piles) {
     Row r{p.n,
-          median(p.rates),
-          median(p.ratios),
+          bench::median(p.rates),
+          bench::median(p.ratios),
           p.sim->memory_bytes() / static_cast<double>(p.n),
           p.sim->contact_count() / static_cast<double>(p.n),
           1000.0 * p.searches / p.steps};

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "../args.hpp"
 #include "../pile.hpp"
 #include "contact/restitution.hpp"
 #include "world.hpp"
@@ -177,39 +178,19 @@ int main(int argc, char** argv) {
   std::string dir = "peers-run";
   std::vector<double> skins = {0.8e-4, 1.6e-4, 3.2e-4, 6.4e-4};
   bool lammps = true;
-  int positional = 0;
-  for (int a = 1; a < argc; ++a) {
-    const std::string k = argv[a];
-    auto next = [&]() -> const char* {
-      if (a + 1 >= argc) {
-        std::fprintf(stderr, "bench_peers: %s needs a value\n", k.c_str());
-        std::exit(2);
-      }
-      return argv[++a];
-    };
-    if (k == "--dir")
-      dir = next();
-    else if (k == "--skins")
-      skins = parse_list(next());
-    else if (k == "--sweep-steps")
-      sweep_steps = std::atoi(next());
-    else if (k == "--threads")
-      threads = std::atoi(next());
-    else if (k == "--no-lammps")
-      lammps = false;
-    else if (k == "--rounds")
-      rounds = std::max(1, std::atoi(next()));
-    else if (positional == 0)
-      n = std::atoi(argv[a]), ++positional;
-    else if (positional == 1)
-      steps = std::atoi(argv[a]), ++positional;
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_peers [N] [steps] [--dir D] [--skins a,b] [--sweep-steps K] "
-                   "[--threads T] [--rounds R] [--no-lammps]\n");
-      return 2;
-    }
-  }
+  if (!bench::Args("bench_peers [N] [steps] [--dir D] [--skins a,b] [--sweep-steps K] "
+                   "[--threads T] [--rounds R] [--no-lammps]")
+           .positional(n)
+           .positional(steps)
+           .option("--dir", dir)
+           .option("--skins", [&](const char* v) { skins = parse_list(v); })
+           .option("--sweep-steps", sweep_steps)
+           .option("--threads", threads)
+           .flag("--no-lammps", lammps, false)
+           .option("--rounds", rounds)
+           .parse(argc, argv))
+    return 2;
+  rounds = std::max(1, rounds);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const dem::Scene scene = bench::settled_pile(n);
   const Params p = params_of(scene);
@@ -252,11 +233,10 @@ int main(int argc, char** argv) {
       std::printf("%-6d ratio SAND / LAMMPS: %.2f\n", round, ratios.back());
     }
   }
-  if (!ratios.empty()) {
-    std::vector<double> sorted = ratios;
-    std::sort(sorted.begin(), sorted.end());
+  if (!ratios.empty())
     std::printf("ratio SAND / LAMMPS, median of %zu rounds: %.2f (min %.2f, max %.2f)\n",
-                sorted.size(), sorted[sorted.size() / 2], sorted.front(), sorted.back());
-  }
+                ratios.size(), bench::median(ratios),
+                *std::min_element(ratios.begin(), ratios.end()),
+                *std::max_element(ratios.begin(), ratios.end()));
   return 0;
 }

@@ -4,17 +4,15 @@
 #include <utility>
 
 #include "contact/pair_params.hpp"
+#include "grow.hpp"
 
 namespace dem {
 
 void BlockPairs::resize(std::size_t n) {
-  // A list reused from search to search grows by an eighth, not by doubling (vector::resize's
-  // own growth): the lists' sizes change by a few pairs at a time.
-  for_each_array([&](auto& a) {
-    if (static_cast<const void*>(&a) == &mr && !rolling_history) return;
-    if (n > a.capacity()) a.reserve(n + n / 8);
-    a.resize(n);
-  });
+  // Reused from search to search (the merge's scratch, contact_lists.hpp): grow_to.
+  grow_to(i, n), grow_to(j, n), grow_to(ft, n), grow_to(cn, n), grow_to(active, n);
+  grow_to(fn, n);
+  if (rolling_history) grow_to(mr, n);
 }
 
 void WallContacts::resize(std::size_t n) {

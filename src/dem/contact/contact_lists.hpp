@@ -76,7 +76,7 @@ struct Incidence {
 
 // Replace `pairs` by the candidates, carrying history of pairs present in both. `scratch` is
 // written and swapped in (it returns holding the old list): kept between searches, its storage
-// is reused, so a search faults in no fresh pages (at 1e6 discs the lists are ~30 MB).
+// is reused, so a search faults in no fresh pages (at 1e6 discs a list is ~75 MB).
 // Returns the tangential strain energy (J) of active contacts that were dropped.
 double merge_block_pairs(BlockPairs& pairs, BlockPairs& scratch,
                          const std::vector<std::uint64_t>& candidates,

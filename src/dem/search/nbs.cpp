@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grow.hpp"
 #include "search/search_common.hpp"
 
 namespace dem {
@@ -16,12 +17,6 @@ namespace {
 // Stable LSD radix sort of 64-bit values on the bits [0, bits), 11 bits a pass: 2,048 buckets
 // keep the scatter's write positions in L1 (65,536 buckets miss on every write at 1e6 keys).
 constexpr int kRadixBits = 11;
-// Scratch that is reused from search to search grows by an eighth, not by doubling.
-template <class V>
-void grow_to(V& v, std::size_t n) {
-  if (n > v.capacity()) v.reserve(n + n / 8);
-  v.resize(n);
-}
 void radix_sort(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp, int bits) {
   grow_to(tmp, v.size());
   std::uint32_t count[1u << kRadixBits];
