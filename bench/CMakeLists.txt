@@ -31,3 +31,7 @@ foreach(b bench_scaling bench_domain)
 endforeach()
 add_executable(bench_polydisperse bench_polydisperse.cpp)
 target_link_libraries(bench_polydisperse PRIVATE sand_dem)
+# 1 versus T threads on one pile, alternating runs (issue #8: 2 threads at least 1.8x).
+add_executable(bench_threads bench_threads.cpp)
+target_include_directories(bench_threads PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_threads PRIVATE sand_dem)

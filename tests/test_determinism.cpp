@@ -99,6 +99,9 @@ TEST_CASE("bit-identical with 1 and 2 threads where the loops really run in para
     REQUIRE(s.blocks.size() > 16384);
     const auto one = hash_after(s, 1, 150);
     CHECK(hash_after(s, 2, 150) == one);
+    // Three parts (more threads than this machine's cores): the contact stage's cut and the
+    // per-block loops' ranges (block_ranges.hpp) with an odd count.
+    CHECK(hash_after(s, 3, 150) == one);
   }
   omp_set_num_threads(1);
 }

@@ -22,6 +22,7 @@ add_library(sand_dem STATIC
   model/effects_check.cpp
   contact/effect_kernels.cpp
   integrate/leapfrog.cpp
+  block_ranges.cpp
   probe/energy.cpp
   probe/cost_estimate.cpp
   probe/station.cpp

@@ -266,7 +266,8 @@ void Simulation::build(State* restored) {
     stages_.push_back(std::make_unique<ReorderStage>(sc.settings.reorder_every));
   stages_.push_back(std::make_unique<SearchStage>());
   stages_.push_back(std::make_unique<ContactStage>(w));
-  stages_.push_back(std::make_unique<ForceStage>(w));
+  const std::size_t forces_at = stages_.size();
+  stages_.push_back(std::make_unique<ForceStage>(w, false));
   if (sc.fluid && sc.fluid->density > 0.0) stages_.push_back(std::make_unique<FluidStage>(w));
   switch (sc.settings.damping) {
     case DampingKind::None:
@@ -283,7 +284,10 @@ void Simulation::build(State* restored) {
       stages_.push_back(std::make_unique<AdaptiveDamping>(sc.settings.damping_value));
       break;
   }
-  stages_.push_back(std::make_unique<KickStage>());
+  if (stages_.size() == forces_at + 1)  // no effect between: the force stage kicks in its pass
+    stages_[forces_at] = std::make_unique<ForceStage>(w, true);
+  else
+    stages_.push_back(std::make_unique<KickStage>());
   if (sc.settings.domain) stages_.push_back(std::make_unique<DomainStage>());
   probes_.reset();
   if (sc.probes.any()) {  // measurements: only when the scene declares some
@@ -296,7 +300,7 @@ void Simulation::build(State* restored) {
     // Forces at the initial positions, for the first half kick.
     for (auto& st : stages_) {
       const std::string cat = st->category();
-      if (cat == "contacts" || cat == "forces") st->run(w);
+      if (cat == "contacts" || cat == "forces") st->prime(w);
     }
   }
   if (!restored) {
@@ -589,7 +593,7 @@ std::size_t Simulation::memory_bytes() const {
   bytes += w.incidence.wall_offset.capacity() * 4;
   bytes +=
       w.pair_sums.capacity() * sizeof(BlockForce) + w.pair_chunk.capacity() * sizeof(std::size_t);
-  for (const auto& f : w.foreign) bytes += f.capacity() * sizeof(ForeignForce);
+  for (const auto& f : w.foreign) bytes += f.v.capacity() * sizeof(ForeignForce);
   bytes += (w.candidates.block_pairs.capacity() + w.candidates.wall_pairs.capacity() +
             w.candidates.scratch.capacity()) *
            8;

@@ -15,6 +15,9 @@ class Stage {
   virtual const char* name() const = 0;      // e.g. "local damping"
   virtual const char* category() const = 0;  // search | contacts | forces | effects | integration
   virtual void run(World& w) = 0;
+  // The forces at the initial positions, before the first step (contacts and forces stages):
+  // what run does, less any integration a stage does too (ForceStage with the kick).
+  virtual void prime(World& w) { run(w); }
   double seconds = 0.0;  // accumulated wall time
   unsigned long long calls = 0;
 };

@@ -76,11 +76,16 @@ struct World {
   double step_dissipated = 0.0;  // J, this step (adaptive damping reads it)
   int step_contacts = 0;
   std::vector<HotBlock> hot;  // packed copy of what the pair loop reads (contact stage)
+  // Each thread's blocks in the per-block loops (block_ranges.hpp): count + 1 indices, set by
+  // the contact stage.
+  std::vector<std::size_t> block_cut;
+  std::vector<std::size_t> chunk_cut,
+      wall_cut;  // each thread's block / wall chunks (contact stage)
   std::vector<BlockForce>
       pair_sums;  // this step's disc-pair force on each block (pair_scatter.hpp)
-  std::vector<std::size_t> pair_chunk;             // first pair of each block chunk (+ the end)
-  std::vector<std::vector<ForeignForce>> foreign;  // per block chunk
-  std::vector<double> chunk_diss;                  // per fixed chunk of pairs
+  std::vector<std::size_t> pair_chunk;  // first pair of each block chunk (+ the end)
+  std::vector<ForeignList> foreign;     // per block chunk
+  std::vector<double> chunk_diss;       // per fixed chunk of pairs
   std::vector<int> chunk_contacts;
   bool dashpot = false, friction = false;
   bool rolling = false, cohesion = false;  // some pair has rolling resistance / cohesion

@@ -1,10 +1,12 @@
 // Hard cases stay numerically stable (issue #9): each asserts no NaN, bounded energy and the
 // right physics, or that the engine detects the trouble and stops with a clear message.
+#include <algorithm>
 #include <catch2/catch.hpp>
-
 #include <cmath>
+#include <limits>
 
 #include "../helpers.hpp"
+#include "world.hpp"
 
 using namespace dem;
 
@@ -96,11 +98,12 @@ TEST_CASE("a packing with radius ratio 1:20 settles without trouble", "[stabilit
   const Energy e = sim.energy();
   CHECK(std::abs(e.total() - e0) < 0.02 * e.dissipated);
   CHECK(e.kinetic < 1e-3 * e.dissipated);  // settled
-  CHECK(no_block_inside_another(sim));       // no small disc squeezed through the big one
+  CHECK(no_block_inside_another(sim));     // no small disc squeezed through the big one
   for (std::size_t k = 0; k < sim.blocks().size(); ++k) CHECK(sim.blocks().y[k] > 0.0);
 }
 
-TEST_CASE("blocks created deeply overlapping are pushed apart without an explosion", "[stability]") {
+TEST_CASE("blocks created deeply overlapping are pushed apart without an explosion",
+          "[stability]") {
   Scene s = boxed(0.1, 1e5, 0.5, 0.3);
   s.settings.gravity = {0, 0};
   s.settings.damping = DampingKind::Local;
@@ -134,7 +137,8 @@ TEST_CASE("two discs with coincident centres separate along a fixed direction", 
   CHECK(std::abs(B.vx[0] + B.vx[1]) < 1e-12);  // momentum stays zero
 }
 
-TEST_CASE("zero-length walls and coincident vertices are refused with the key named", "[stability]") {
+TEST_CASE("zero-length walls and coincident vertices are refused with the key named",
+          "[stability]") {
   Scene s;
   s.add_material(test::material(2500, 1e5));
   try {
@@ -192,4 +196,43 @@ TEST_CASE("an unstable run stops, names the step and block, and keeps the last g
   }
   CHECK(sim.steps() < last_good);
   CHECK(std::isfinite(sim.blocks().x[0]));
+}
+
+TEST_CASE("a value that stops being finite stops the run in that step, naming the block",
+          "[stability]") {
+  // A disc resting on a floor with friction; its inverse inertia is made NaN between steps, so
+  // the drift turns its spin into NaN, its floor contact's tangential force follows, and so does
+  // its velocity at the kick. The kick is then done by the force stage in its own pass (no
+  // effect between them) or by the kick stage (with local damping): both must see it in the
+  // same step. A position made NaN is the drift's to see.
+  for (const int path : {0, 1, 2}) {
+    DYNAMIC_SECTION("path " << path) {
+      Scene s;
+      s.add_material(test::material(2500, 1e5, 0.5, 0.5));
+      test::segment(s, {-1, 0}, {1, 0});
+      test::disc(s, 0.3, 0.01, 0.01);  // block 0, away from the one watched
+      test::disc(s, 0.0, 0.0099, 0.01);
+      if (path == 1) s.settings.damping = DampingKind::Local, s.settings.damping_value = 0.1;
+      Simulation sim(s);
+      const auto e = sim.effects();
+      const bool fused = std::find(e.begin(), e.end(), "kick") == e.end();
+      CHECK(fused == (path != 1));
+      sim.run(50);
+      const std::uint64_t before = sim.steps();
+      if (path == 2)
+        sim.world().s.blocks.vx[1] = std::numeric_limits<double>::quiet_NaN();
+      else
+        sim.world().s.blocks.inv_inertia[1] = std::numeric_limits<double>::quiet_NaN();
+      try {
+        sim.run(10);
+        FAIL("no instability detected");
+      } catch (const UnstableError& err) {
+        CHECK(err.step == before + 1);
+        CHECK(err.block == 1);
+        CHECK(err.reason.find("is not finite") != std::string::npos);
+        if (path == 2) CHECK(err.reason == "position x is not finite");
+      }
+      CHECK(std::isfinite(sim.blocks().vx[1]));  // the last good state is back
+    }
+  }
 }

@@ -1,11 +1,15 @@
 #include "contact/contact_stage.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
+#include "block_ranges.hpp"
 #include "contact/disc_disc.hpp"
 #include "contact/disc_wall.hpp"
 #include "contact/effect_kernels.hpp"
 #include "contact/poly_kernels.hpp"
+#include "integrate/leapfrog.hpp"
 #include "parallel.hpp"
 
 namespace dem {
@@ -15,8 +19,8 @@ PairScatter begin_block_chunk(World& w, std::size_t c) {
   const std::size_t n = w.s.blocks.size(), b = c * kBlockChunk, e = std::min(n, b + kBlockChunk);
   std::fill(w.pair_sums.begin() + static_cast<std::ptrdiff_t>(b),
             w.pair_sums.begin() + static_cast<std::ptrdiff_t>(e), BlockForce{});
-  w.foreign[c].clear();
-  return {w.pair_sums.data(), static_cast<std::int32_t>(e), &w.foreign[c]};
+  w.foreign[c].v.clear();
+  return {w.pair_sums.data(), static_cast<std::int32_t>(e), &w.foreign[c].v};
 }
 
 namespace {
@@ -33,6 +37,39 @@ auto pick_pairs(bool one) {
 template <bool D, bool F>
 void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {
   disc_wall_range<D, F>(w.s.blocks, w.s.wall_contacts, w.walls, w.table, w.dt, b, e, en);
+}
+}  // namespace
+
+namespace {
+// The contact stage's cut: w.chunk_cut (team + 1 block chunk indices) so each range of chunks
+// holds about the same disc pairs plus wall contacts, the same cut in blocks into w.block_cut
+// (block_ranges.hpp), and w.wall_cut (team + 1 wall chunk indices), each wall chunk going to
+// the range that holds its first contact's block. Wall contacts are sorted by block
+// (Incidence::wall_offset).
+void cut_work(World& w, std::size_t cb, int team) {
+  const std::size_t n = w.s.blocks.size(), nw = w.s.wall_contacts.size();
+  const std::size_t t = static_cast<std::size_t>(team);
+  const std::vector<std::int32_t>& woff = w.incidence.wall_offset;
+  const bool walls_known = woff.size() == n + 1;
+  auto done_by = [&](std::size_t c) {  // contacts of the block chunks before chunk c
+    const std::size_t b = std::min(n, c * kBlockChunk);
+    return w.pair_chunk[c] + (walls_known ? static_cast<std::size_t>(woff[b]) : 0);
+  };
+  w.chunk_cut.assign(t + 1, cb);
+  w.block_cut.assign(t + 1, n);
+  w.wall_cut.assign(t + 1, (nw + kChunk - 1) / kChunk);
+  w.chunk_cut[0] = w.block_cut[0] = w.wall_cut[0] = 0;
+  const std::size_t total = done_by(cb);
+  std::size_t c = 0;
+  for (std::size_t q = 1; q < t; ++q) {
+    const std::size_t goal = total * q / t;
+    while (c < cb && done_by(c + 1) <= goal) ++c;
+    if (c < cb && goal - done_by(c) > done_by(c + 1) - goal) ++c;  // the nearer chunk edge
+    w.chunk_cut[q] = c;
+    w.block_cut[q] = std::min(n, c * kBlockChunk);
+    const std::size_t first = walls_known ? static_cast<std::size_t>(woff[w.block_cut[q]]) : nw;
+    w.wall_cut[q] = (first + kChunk - 1) / kChunk;
+  }
 }
 }  // namespace
 
@@ -90,21 +127,28 @@ void ContactStage::run(World& w) {
   const std::size_t c0 = cb, c1 = c0 + cw, c2 = c1 + cpp;
   const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>(c2 + cpw);
   if (poly_pairs_) update_poly_world(w);
+  // Which thread takes which chunks: each a contiguous range of block chunks with their disc
+  // pairs and the wall chunks that start among its blocks, cut so that every range holds about
+  // the same number of contacts (block_ranges.hpp: the per-block loops use the same ranges).
+  // Any cut gives the same results: chunks are fixed, and so is the order of their sums.
+  const int team = work > kParallelPairs ? std::max(1, omp_get_max_threads()) : 1;
+  cut_work(w, cb, team);
+  const BlockRanges ranges = block_ranges(w);
   {
-    const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(n);
     w.hot.resize(n);
     HotBlock* hot = w.hot.data();
-#pragma omp parallel for schedule(static) if (nb > kParallelBlocks)
-    for (std::ptrdiff_t k = 0; k < nb; ++k)
-      hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+#pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
+    for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                  [&](std::size_t b, std::size_t e) {
+                    for (std::size_t k = b; k < e; ++k)
+                      hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+                  });
   }
   w.chunk_diss.assign(chunks, 0.0);
   w.chunk_contacts.assign(chunks, 0);
   auto* self = this;
-#pragma omp parallel for schedule(dynamic, 1) if (work > kParallelPairs)
-  for (std::ptrdiff_t c = 0; c < chunks; ++c) {
+  auto chunk = [&](std::size_t uc) {
     KernelEnergy e;
-    const std::size_t uc = static_cast<std::size_t>(c);
     if (uc < c0)
       self->pairs_(w, uc, e);
     else if (uc < c1)
@@ -113,13 +157,24 @@ void ContactStage::run(World& w) {
       self->poly_pairs_(w, (uc - c1) * kPolyChunk, std::min(npp, (uc - c1 + 1) * kPolyChunk), e);
     else
       self->poly_walls_(w, (uc - c2) * kPolyChunk, std::min(npw, (uc - c2 + 1) * kPolyChunk), e);
-    w.chunk_diss[c] = e.dissipated;
-    w.chunk_contacts[c] = e.contacts;
+    w.chunk_diss[uc] = e.dissipated;
+    w.chunk_contacts[uc] = e.contacts;
+  };
+  const std::size_t *chunk_cut = w.chunk_cut.data(), *wall_cut = w.wall_cut.data();
+#pragma omp parallel num_threads(team) if (team > 1)
+  {
+    for (int q = omp_get_thread_num(); q < team; q += omp_get_num_threads()) {
+      for (std::size_t c = chunk_cut[q]; c < chunk_cut[q + 1]; ++c) chunk(c);
+      for (std::size_t c = wall_cut[q]; c < wall_cut[q + 1]; ++c) chunk(c0 + c);
+    }
+#pragma omp for schedule(dynamic, 1) nowait
+    for (std::ptrdiff_t c = static_cast<std::ptrdiff_t>(c1); c < chunks; ++c)
+      chunk(static_cast<std::size_t>(c));
   }
   // The pairs whose j lies beyond the chunk of their i: chunk by chunk, in pair order.
   BlockForce* sums = w.pair_sums.data();
   for (std::size_t c = 0; c < cb; ++c)
-    for (const ForeignForce& f : w.foreign[c]) {
+    for (const ForeignForce& f : w.foreign[c].v) {
       BlockForce& s = sums[f.j];
       s.fx += f.fx, s.fy += f.fy, s.tq += f.tq;
     }
@@ -132,18 +187,20 @@ void ContactStage::run(World& w) {
   w.step_contacts = contacts;
 }
 
-ForceStage::ForceStage(const World& w) {
+ForceStage::ForceStage(const World& w, bool kick) {
   gravity_ = w.scene.settings.gravity.x != 0.0 || w.scene.settings.gravity.y != 0.0;
   polygons_ = w.polygons;
+  kick_ = kick;
+  name_ = gravity_ ? "forces + gravity" : "forces";
+  if (kick_) name_ += " + kick";
 }
 
 namespace {
-template <bool kGravity, bool kPolygons>
+template <bool kGravity, bool kPolygons, bool kKick>
 void gather(World& w) {
   BlockArrays& B = w.s.blocks;
   const WallContacts& C = w.s.wall_contacts;
   const Incidence& I = w.incidence;
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(B.size());
   const double gx = w.scene.settings.gravity.x, gy = w.scene.settings.gravity.y;
   const std::int32_t* woff = I.wall_offset.data();
   const std::uint8_t* ca = C.active.data();
@@ -151,46 +208,67 @@ void gather(World& w) {
   const double *cfx = C.fx.data(), *cfy = C.fy.data(), *ctq = C.tq.data();
   double *fx = B.fx.data(), *fy = B.fy.data(), *tq = B.torque.data();
   const double* mass = B.mass.data();
-#pragma omp parallel for schedule(static) if (n > kParallelBlocks)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    double sx = sums[k].fx, sy = sums[k].fy, st = sums[k].tq;  // the disc pairs' sums
-    for (std::int32_t q = woff[k]; q < woff[k + 1]; ++q) {
-      if (!ca[q]) continue;
-      sx += cfx[q], sy += cfy[q], st += ctq[q];
-    }
-    if constexpr (kPolygons) {
-      const PolyIncidence& J = w.poly_incidence;
-      const PairForce* qf = w.s.poly_pairs.force.data();
-      for (std::int32_t q = J.offset[k]; q < J.offset[k + 1]; ++q) {
-        const std::int32_t e = J.entry[q];
-        const PairForce& f = qf[e >> 1];
-        const double sign = (e & 1) ? 1.0 : -1.0;
-        sx += sign * f.fx, sy += sign * f.fy, st += (&f.ti)[e & 1];
-      }
-      const PolyWallContacts& W = w.s.poly_walls;
-      for (std::int32_t q = J.wall_offset[k]; q < J.wall_offset[k + 1]; ++q) {
-        if (!W.active[q]) continue;
-        sx += W.fx[q], sy += W.fy[q], st += W.tq[q];
-      }
-    }
-    if constexpr (kGravity) sx += mass[k] * gx, sy += mass[k] * gy;
-    fx[k] = sx, fy[k] = sy, tq[k] = st;
-  }
+  [[maybe_unused]] const double h = 0.5 * w.dt;  // the kick's half step
+  [[maybe_unused]] const double *im = B.inv_mass.data(), *ii = B.inv_inertia.data();
+  [[maybe_unused]] double *vx = B.vx.data(), *vy = B.vy.data(), *om = B.spin.data();
+  [[maybe_unused]] int bad = 0;
+  const BlockRanges ranges = block_ranges(w);
+#pragma omp parallel num_threads(ranges.count) reduction(| : bad) if (ranges.count > 1)
+  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                [&](std::size_t first, std::size_t last) {
+                  for (std::size_t k = first; k < last; ++k) {
+                    double sx = sums[k].fx, sy = sums[k].fy,
+                           st = sums[k].tq;  // the disc pairs' sums
+                    for (std::int32_t q = woff[k]; q < woff[k + 1]; ++q) {
+                      if (!ca[q]) continue;
+                      sx += cfx[q], sy += cfy[q], st += ctq[q];
+                    }
+                    if constexpr (kPolygons) {
+                      const PolyIncidence& J = w.poly_incidence;
+                      const PairForce* qf = w.s.poly_pairs.force.data();
+                      for (std::int32_t q = J.offset[k]; q < J.offset[k + 1]; ++q) {
+                        const std::int32_t e = J.entry[q];
+                        const PairForce& f = qf[e >> 1];
+                        const double sign = (e & 1) ? 1.0 : -1.0;
+                        sx += sign * f.fx, sy += sign * f.fy, st += (&f.ti)[e & 1];
+                      }
+                      const PolyWallContacts& W = w.s.poly_walls;
+                      for (std::int32_t q = J.wall_offset[k]; q < J.wall_offset[k + 1]; ++q) {
+                        if (!W.active[q]) continue;
+                        sx += W.fx[q], sy += W.fy[q], st += W.tq[q];
+                      }
+                    }
+                    if constexpr (kGravity) sx += mass[k] * gx, sy += mass[k] * gy;
+                    fx[k] = sx, fy[k] = sy, tq[k] = st;
+                    if constexpr (kKick) {  // KickStage's arithmetic, on the same values
+                      vx[k] += sx * im[k] * h, vy[k] += sy * im[k] * h, om[k] += st * ii[k] * h;
+                      bad |= !finite_sum(vx[k], vy[k], om[k]);
+                    }
+                  }
+                });
+  if (bad) throw_not_finite(w);
+}
+}  // namespace
+
+namespace {
+template <bool kKick>
+void pick_gather(World& w, bool gravity, bool polygons) {
+  if (polygons)
+    gravity ? gather<true, true, kKick>(w) : gather<false, true, kKick>(w);
+  else
+    gravity ? gather<true, false, kKick>(w) : gather<false, false, kKick>(w);
 }
 }  // namespace
 
 void ForceStage::run(World& w) {
-  if (polygons_) {
-    if (gravity_)
-      gather<true, true>(w);
-    else
-      gather<false, true>(w);
-    return;
-  }
-  if (gravity_)
-    gather<true, false>(w);
+  if (kick_)
+    pick_gather<true>(w, gravity_, polygons_);
   else
-    gather<false, false>(w);
+    pick_gather<false>(w, gravity_, polygons_);
+}
+
+void ForceStage::prime(World& w) {
+  pick_gather<false>(w, gravity_, polygons_);
 }
 
 }  // namespace dem

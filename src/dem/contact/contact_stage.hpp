@@ -2,8 +2,11 @@
 // disc pairs add their forces into the blocks' sums as they go (contact/pair_scatter.hpp).
 // ForceStage: adds to those sums each block's other contact forces in a fixed order (disc
 // walls, then polygon partners ascending and polygon wall features, in list order) and gravity
-// when the scene has it. The kernels are picked once, when the pipeline is
-// built, from what the scene enables (dashpot, friction, gravity).
+// when the scene has it. When no effect stage comes between the forces and the kick (no fluid,
+// no damping), it does the kick in the same pass (integrate/leapfrog.hpp): the forces are used
+// where they are made, and the blocks' velocities and forces are read once instead of twice. The
+// kernels are picked once, when the pipeline is built, from what the scene enables (dashpot,
+// friction, gravity).
 #pragma once
 #include <string>
 
@@ -31,14 +34,17 @@ class ContactStage final : public Stage {
 
 class ForceStage final : public Stage {
  public:
-  explicit ForceStage(const World& w);
-  const char* name() const override { return gravity_ ? "forces + gravity" : "forces"; }
+  ForceStage(const World& w, bool kick);
+  const char* name() const override { return name_.c_str(); }
   const char* category() const override { return "forces"; }
   void run(World& w) override;
+  void prime(World& w) override;  // the forces only
 
  private:
   bool gravity_ = false;
   bool polygons_ = false;
+  bool kick_ = false;
+  std::string name_;  // "forces", "forces + gravity", with " + kick" when it kicks
 };
 
 inline constexpr std::size_t kChunk = 2048;  // pairs per fixed chunk (energy sums)

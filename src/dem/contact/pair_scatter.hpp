@@ -27,6 +27,13 @@ struct ForeignForce {
   double fx, fy, tq;
 };
 
+// A chunk's foreign list, alone in its cache lines: chunks running on different threads push to
+// their lists at the same time, and vector headers side by side would share a line (every
+// push_back writes the header's end pointer), bouncing it between the cores.
+struct alignas(64) ForeignList {
+  std::vector<ForeignForce> v;
+};
+
 // One chunk's view: the shared sums and the chunk's own foreign list.
 struct PairScatter {
   BlockForce* acc = nullptr;

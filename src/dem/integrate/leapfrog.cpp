@@ -1,12 +1,27 @@
 #include "integrate/leapfrog.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 
+#include "block_ranges.hpp"
 #include "parallel.hpp"
 #include "unstable.hpp"
 #include "world.hpp"
 
 namespace dem {
+
+void throw_not_finite(const World& w) {
+  const BlockArrays& B = w.s.blocks;
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    const double v[5] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k]};
+    const char* names[5] = {"position x", "position y", "velocity x", "velocity y", "spin"};
+    for (int q = 0; q < 5; ++q)
+      if (!std::isfinite(v[q]))
+        throw UnstableError(w.s.steps, B.id[k], std::string(names[q]) + " is not finite");
+  }
+  throw UnstableError(w.s.steps, -1, "a value is not finite");  // not reached: a loop saw one
+}
 
 void DriftStage::run(World& w) {
   BlockArrays& B = w.s.blocks;
@@ -21,15 +36,24 @@ void DriftStage::run(World& w) {
   const double *fx = B.fx.data(), *fy = B.fy.data(), *tq = B.torque.data();
   const double *im = B.inv_mass.data(), *ii = B.inv_inertia.data();
   double vmax2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : vmax2) if (n > kParallelBlocks)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const double ux = vx[k] + fx[k] * im[k] * h, uy = vy[k] + fy[k] * im[k] * h;
-    const double wk = om[k] + tq[k] * ii[k] * h;
-    vx[k] = ux, vy[k] = uy, om[k] = wk;
-    x[k] += ux * dt, y[k] += uy * dt, an[k] += wk * dt;
-    const double v2 = ux * ux + uy * uy;
-    vmax2 = v2 > vmax2 ? v2 : vmax2;
-  }
+  int bad = 0;
+  const BlockRanges ranges = block_ranges(w);
+#pragma omp parallel num_threads(ranges.count) reduction(max      \
+                                                         : vmax2) \
+    reduction(|                                                   \
+              : bad) if (ranges.count > 1)
+  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                [&](std::size_t b, std::size_t e) {
+                  for (std::size_t k = b; k < e; ++k) {
+                    const double ux = vx[k] + fx[k] * im[k] * h, uy = vy[k] + fy[k] * im[k] * h;
+                    const double wk = om[k] + tq[k] * ii[k] * h;
+                    vx[k] = ux, vy[k] = uy, om[k] = wk;
+                    x[k] += ux * dt, y[k] += uy * dt, an[k] += wk * dt;
+                    const double v2 = ux * ux + uy * uy;
+                    vmax2 = v2 > vmax2 ? v2 : vmax2;
+                    bad |= !finite_sum(x[k], y[k], 0.0);
+                  }
+                });
   // The search's candidates stay valid while no block is farther than half the margin from
   // where the search saw it (a pair closes by at most both displacements). `moved` bounds that
   // distance by the fastest speed times the time, at no cost; when the bound reaches half the
@@ -41,12 +65,15 @@ void DriftStage::run(World& w) {
     if (w.search_x.size() == static_cast<std::size_t>(n)) {
       const double *sx = w.search_x.data(), *sy = w.search_y.data();
       double d2max = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : d2max) if (n > kParallelBlocks)
-      for (std::ptrdiff_t k = 0; k < n; ++k) {
-        const double dx = x[k] - sx[k], dy = y[k] - sy[k];
-        const double d2 = dx * dx + dy * dy;
-        d2max = d2 > d2max ? d2 : d2max;
-      }
+#pragma omp parallel num_threads(ranges.count) reduction(max : d2max) if (ranges.count > 1)
+      for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                    [&](std::size_t b, std::size_t e) {
+                      for (std::size_t k = b; k < e; ++k) {
+                        const double dx = x[k] - sx[k], dy = y[k] - sy[k];
+                        const double d2 = dx * dx + dy * dy;
+                        d2max = d2 > d2max ? d2 : d2max;
+                      }
+                    });
       w.moved = std::sqrt(d2max);
     }
     if (!(w.moved + w.travel <= 0.5 * w.margin) || w.search_x.size() != static_cast<std::size_t>(n))
@@ -54,36 +81,29 @@ void DriftStage::run(World& w) {
   }
   w.s.time += dt;
   w.s.steps += 1;
+  if (bad) throw_not_finite(w);  // the step's number, as the kick would name it
 }
 
 void KickStage::run(World& w) {
   BlockArrays& B = w.s.blocks;
   const double h = 0.5 * w.dt;
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(B.size());
   double* vx = B.vx.data();
   double* vy = B.vy.data();
   double* om = B.spin.data();
   const double *fx = B.fx.data(), *fy = B.fy.data(), *tq = B.torque.data();
   const double *im = B.inv_mass.data(), *ii = B.inv_inertia.data();
-  const double *x = B.x.data(), *y = B.y.data();
   int bad = 0;
-#pragma omp parallel for schedule(static) reduction(| : bad) if (n > kParallelBlocks)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    vx[k] += fx[k] * im[k] * h, vy[k] += fy[k] * im[k] * h, om[k] += tq[k] * ii[k] * h;
-    // x - x is 0 for finite x and NaN otherwise: one test covers NaN and infinity.
-    const double probe =
-        (vx[k] - vx[k]) + (vy[k] - vy[k]) + (om[k] - om[k]) + (x[k] - x[k]) + (y[k] - y[k]);
-    bad |= probe != 0.0 || probe != probe;
-  }
-  if (bad) {
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      const double v[5] = {x[k], y[k], vx[k], vy[k], om[k]};
-      const char* names[5] = {"position x", "position y", "velocity x", "velocity y", "spin"};
-      for (int q = 0; q < 5; ++q)
-        if (!std::isfinite(v[q]))
-          throw UnstableError(w.s.steps, B.id[k], std::string(names[q]) + " is not finite");
-    }
-  }
+  const BlockRanges ranges = block_ranges(w);
+#pragma omp parallel num_threads(ranges.count) reduction(| : bad) if (ranges.count > 1)
+  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                [&](std::size_t b, std::size_t e) {
+                  for (std::size_t k = b; k < e; ++k) {
+                    vx[k] += fx[k] * im[k] * h, vy[k] += fy[k] * im[k] * h;
+                    om[k] += tq[k] * ii[k] * h;
+                    bad |= !finite_sum(vx[k], vy[k], om[k]);
+                  }
+                });
+  if (bad) throw_not_finite(w);
 }
 
 }  // namespace dem

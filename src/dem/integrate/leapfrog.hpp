@@ -5,13 +5,27 @@
 // Rationale: second order, symplectic for conservative forces, and positions, velocities and
 // forces are synchronised at the end of every step, so energies, checkpoints and edits between
 // steps see one consistent state. The drift also measures how far the farthest block has moved
-// from where the last search saw it (more than half the margin: a new search). The kick checks
-// that every
-// value stayed finite and names the first block that did not.
+// from where the last search saw it (more than half the margin: a new search). The drift checks
+// that the positions stayed finite, the kick the velocities and spins, and both name the first
+// block that did not. Without an effect stage between the forces and the kick, the force stage
+// does the kick in its own pass (contact/contact_stage.hpp) and KickStage is not in the pipeline.
 #pragma once
 #include "stage.hpp"
 
 namespace dem {
+
+struct World;
+
+// True when all three are finite: x - x is 0 for finite x and NaN otherwise, so one test of the
+// sum covers NaN and infinity.
+inline bool finite_sum(double a, double b, double c) {
+  const double probe = (a - a) + (b - b) + (c - c);
+  return probe == 0.0;
+}
+
+// Throws UnstableError naming the first block with a position, velocity or spin that is not
+// finite (called once a loop has seen one).
+[[noreturn]] void throw_not_finite(const World& w);
 
 class DriftStage final : public Stage {
  public:

@@ -1,0 +1,32 @@
+// Which blocks each thread works on in the per-block loops (drift, force gather, kick).
+// Rationale: on this kind of machine a cache line written by one core and read by the other
+// costs several times a line the reader wrote itself, and the step passes the same blocks
+// through five loops. So every loop gives a thread the same blocks: the contiguous ranges whose
+// disc pairs and wall contacts that thread computes in the contact stage, cut there so the two
+// threads get the same work (contact_stage.cpp). Each loop is element by element, so which
+// thread runs a block changes no result; the ranges only decide where the data lives.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+namespace dem {
+
+struct World;
+
+struct BlockRanges {
+  const std::size_t* at = nullptr;  // count + 1 block indices: range q is [at[q], at[q + 1])
+  int count = 1;                    // ranges (threads); 1 below the parallel threshold
+};
+
+// The ranges for a loop over all blocks: the contact stage's cut when it fits the current
+// block count and thread count, an even cut otherwise (written into w.block_cut).
+BlockRanges block_ranges(World& w);
+
+// Inside `#pragma omp parallel num_threads(r.count) if (r.count > 1)`: calls f(begin, end) for
+// this thread's range (and, if the team is smaller than asked for, for the ranges left over).
+template <class F>
+void for_my_ranges(const BlockRanges& r, int thread, int team, F&& f) {
+  for (int q = thread; q < r.count; q += team) f(r.at[q], r.at[q + 1]);
+}
+
+}  // namespace dem
