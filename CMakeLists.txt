@@ -42,6 +42,9 @@ if(SAND_FUZZ)
 endif()
 # -O3 without -ffast-math: results must be bit-identical across machines and thread counts.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# No math function's errno is read anywhere: without it std::sqrt is one instruction, not one
+# plus a test and a call kept for negative arguments (the values are the same).
+add_compile_options(-fno-math-errno)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)

@@ -40,26 +40,36 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
                      const PairTable& table, double dt, std::size_t begin, std::size_t end,
                      const PairScatter& out, KernelEnergy& e) {
   const std::uint16_t* mat = B.material.data();
+  // The arrays and one material's parameters in locals: the loop stores bytes (`active`), and a
+  // byte store may alias anything, so members read through references would be read again
+  // after every such store (measured: ~200 instructions a pair before this, see
+  // docs/performance.md).
+  const std::int32_t *pi = P.i.data(), *pj = P.j.data();
+  double *pft = P.ft.data(), *pfn = P.fn.data();
+  const double* pcn = P.cn.data();
+  std::uint8_t* pact = P.active.data();
+  const PairParams one = kOneMaterial ? table.table[0] : PairParams{};
+  const PairScatter sink = out;
   double diss = 0.0;
   int contacts = 0;
   for (std::size_t p = begin; p < end; ++p) {
-    const int i = P.i[p], j = P.j[p];
+    const int i = pi[p], j = pj[p];
     if (p + kPrefetchPairs < end) {  // j of a pair a little ahead (kPrefetchPairs)
-      const int jf = P.j[p + kPrefetchPairs];
+      const int jf = pj[p + kPrefetchPairs];
       __builtin_prefetch(&hot[jf]);
-      __builtin_prefetch(out.acc + jf, 1);
+      __builtin_prefetch(sink.acc + jf, 1);
     }
     const HotBlock &a = hot[i], &b = hot[j];
     const double dx = b.x - a.x, dy = b.y - a.y;
     const double rsum = a.radius + b.radius;
     const double d2 = dx * dx + dy * dy;
     const double dvx = b.vx - a.vx, dvy = b.vy - a.vy;
-    if (d2 >= rsum * rsum && !P.active[p]) {
+    if (d2 >= rsum * rsum && !pact[p]) {
       // Not touching, and not within this step's window of touching (linear_cundall.hpp).
       const double reach = rsum + 0.5 * dt * std::sqrt(dvx * dvx + dvy * dvy);
       if (d2 >= reach * reach) continue;
     }
-    const PairParams& pp = kOneMaterial ? table.table[0] : table(mat[i], mat[j]);
+    const PairParams& pp = kOneMaterial ? one : table(mat[i], mat[j]);
     const double d = std::sqrt(d2);
     double nx = 1.0, ny = 0.0;  // coincident centres: a fixed, deterministic normal
     if (d > 0.0) {
@@ -73,18 +83,18 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
     LinearCundallOut f;
     bool touching;
     bool bonded = false;  // a cohesive bond may pull, up to its strength (cohesion.hpp)
-    if constexpr (kCohesion) bonded = P.active[p] && pp.cohesion > 0.0;
+    if constexpr (kCohesion) bonded = pact[p] && pp.cohesion > 0.0;
     if (bonded) {
       const CohesiveOut c =
-          cohesive_law<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
+          cohesive_law<kDashpot, kFriction>(pp, pcn[p], delta, vn, vt, pft[p], dt);
       f.fn = c.fn, f.ft = c.ft, touching = c.bonded;
-      diss += cohesive_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt, c.bonded,
+      diss += cohesive_dissipation(pp, pfn[p], f.fn, pft[p], f.ft, delta, vn, vt, dt, c.bonded,
                                    kFriction);
     } else {
-      f = linear_cundall<kDashpot, kFriction>(pp, P.cn[p], delta, vn, vt, P.ft[p], dt);
+      f = linear_cundall<kDashpot, kFriction>(pp, pcn[p], delta, vn, vt, pft[p], dt);
       touching = f.fn > 0.0 || delta > 0.0;
       if (!touching) f.fn = 0.0, f.ft = 0.0;  // separated: the tangential spring is released
-      diss += contact_dissipation(pp, P.fn[p], f.fn, P.ft[p], f.ft, delta, vn, vt, dt, kFriction);
+      diss += contact_dissipation(pp, pfn[p], f.fn, pft[p], f.ft, delta, vn, vt, dt, kFriction);
     }
     [[maybe_unused]] double mi = 0.0;  // rolling moment on i (its opposite on j)
     if constexpr (kRolling) {
@@ -107,16 +117,16 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
         }
       }
     }
-    P.active[p] = touching;
-    P.ft[p] = f.ft;
-    P.fn[p] = f.fn;
+    pact[p] = touching;
+    pft[p] = f.ft;
+    pfn[p] = f.fn;
     if (!touching) continue;  // no force: nothing to add (the sums skip it exactly)
     ++contacts;
     const double fx = f.fn * nx - f.ft * ny, fy = f.fn * ny + f.ft * nx;
     if constexpr (kRolling)
-      out.add(i, j, fx, fy, -li * f.ft + mi, -lj * f.ft - mi);
+      sink.add(i, j, fx, fy, -li * f.ft + mi, -lj * f.ft - mi);
     else
-      out.add(i, j, fx, fy, -li * f.ft, -lj * f.ft);
+      sink.add(i, j, fx, fy, -li * f.ft, -lj * f.ft);
   }
   e.dissipated += diss;
   e.contacts += contacts;

@@ -17,6 +17,9 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "contact/pair_params.hpp"
 
@@ -41,12 +44,18 @@ inline double window_fraction(double d, double h) {
   return (d + h) / (2.0 * h);
 }
 
-// c ? a : b without a branch (compilers turn the ternary into a jump when they guess it is
-// predictable; on a random condition that jump is mispredicted half the time).
-inline double select(bool c, double a, double b) {
-  const std::uint64_t m = 0 - static_cast<std::uint64_t>(c);
+// x < y ? a : b without a branch (compilers turn the ternary into a jump when they guess it is
+// predictable; on a random condition that jump is mispredicted half the time). With SSE2 the
+// comparison's mask stays in the vector registers (no round trip through the integer ones).
+inline double select_less(double x, double y, double a, double b) {
+#if defined(__SSE2__)
+  const __m128d m = _mm_cmplt_sd(_mm_set_sd(x), _mm_set_sd(y));
+  return _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(m, _mm_set_sd(a)), _mm_andnot_pd(m, _mm_set_sd(b))));
+#else
+  const std::uint64_t m = 0 - static_cast<std::uint64_t>(x < y);
   return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
                                (std::bit_cast<std::uint64_t>(b) & ~m));
+#endif
 }
 
 template <bool kDashpot, bool kFriction>
@@ -62,8 +71,8 @@ inline LinearCundallOut linear_cundall(const PairParams& pp, double cn, double d
     // is random there, and a branch on it is mispredicted half the time. Same values either way.
     const double shifted = delta - cn * vn * pp.inv_kn;
     const bool approaching = vn < 0.0;
-    if (select(approaching, delta, shifted) >= h)
-      fn = select(approaching, pp.kn * delta - cn * vn, pp.kn * shifted);
+    if (select_less(vn, 0.0, delta, shifted) >= h)
+      fn = select_less(vn, 0.0, pp.kn * delta - cn * vn, pp.kn * shifted);
     else if (approaching)
       fn = pp.kn * window_mean(delta, h) + cn * -vn * window_fraction(delta, h);
     else
