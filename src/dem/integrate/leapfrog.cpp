@@ -20,7 +20,7 @@ void throw_not_finite(const World& w) {
       if (!std::isfinite(v[q]))
         throw UnstableError(w.s.steps, B.id[k], std::string(names[q]) + " is not finite");
   }
-  throw UnstableError(w.s.steps, -1, "a value is not finite");  // not reached: a loop saw one
+  // None: a sum of huge finite positions overflowed (the drift's check), not an instability.
 }
 
 void DriftStage::run(World& w) {
@@ -36,22 +36,22 @@ void DriftStage::run(World& w) {
   const double *fx = B.fx.data(), *fy = B.fy.data(), *tq = B.torque.data();
   const double *im = B.inv_mass.data(), *ii = B.inv_inertia.data();
   double vmax2 = 0.0;
-  int bad = 0;
+  // The positions' sum: NaN or infinite when any position is (one add a block; a finite sum is
+  // all the check needs, whatever its rounding, so the threads may add in any order).
+  double sum = 0.0;
   const BlockRanges ranges = block_ranges(w);
-#pragma omp parallel num_threads(ranges.count) reduction(max      \
-                                                         : vmax2) \
-    reduction(|                                                   \
-              : bad) if (ranges.count > 1)
+#pragma omp parallel num_threads(ranges.count) reduction(max : vmax2) reduction(+ : sum) if (ranges.count > 1)
   for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
                 [&](std::size_t b, std::size_t e) {
                   for (std::size_t k = b; k < e; ++k) {
                     const double ux = vx[k] + fx[k] * im[k] * h, uy = vy[k] + fy[k] * im[k] * h;
                     const double wk = om[k] + tq[k] * ii[k] * h;
                     vx[k] = ux, vy[k] = uy, om[k] = wk;
-                    x[k] += ux * dt, y[k] += uy * dt, an[k] += wk * dt;
+                    const double xk = x[k] + ux * dt, yk = y[k] + uy * dt;
+                    x[k] = xk, y[k] = yk, an[k] += wk * dt;
                     const double v2 = ux * ux + uy * uy;
                     vmax2 = v2 > vmax2 ? v2 : vmax2;
-                    bad |= !finite_sum(x[k], y[k], 0.0);
+                    sum += xk + yk;
                   }
                 });
   // The search's candidates stay valid while no block is farther than half the margin from
@@ -81,7 +81,7 @@ void DriftStage::run(World& w) {
   }
   w.s.time += dt;
   w.s.steps += 1;
-  if (bad) throw_not_finite(w);  // the step's number, as the kick would name it
+  if (!std::isfinite(sum)) throw_not_finite(w);  // the step's number, as the kick would name it
 }
 
 void KickStage::run(World& w) {

@@ -24,8 +24,8 @@ inline bool finite_sum(double a, double b, double c) {
 }
 
 // Throws UnstableError naming the first block with a position, velocity or spin that is not
-// finite (called once a loop has seen one).
-[[noreturn]] void throw_not_finite(const World& w);
+// finite (called once a loop has seen a sign of one); returns if there is none.
+void throw_not_finite(const World& w);
 
 class DriftStage final : public Stage {
  public:
