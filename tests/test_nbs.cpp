@@ -2,6 +2,8 @@
 // polydisperse packings (radius ratio up to 3), with blocks on cell boundaries, blocks far
 // outside the initial region, wall pieces of every orientation, and across the column bands
 // NBS walks in; and the search runs again exactly when a block has moved half the margin.
+#include <omp.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,6 +11,7 @@
 
 #include "helpers.hpp"
 #include "model/wall_pieces.hpp"
+#include "parallel.hpp"
 #include "search/all_pairs.hpp"
 #include "search/full_grid.hpp"
 #include "search/nbs.hpp"
@@ -135,6 +138,25 @@ TEST_CASE("NBS equals all-pairs across its column bands, with walls", "[nbs]") {
     const WallPieces wp = compile_walls(s.walls, cell, rmin);
     compare(c, margin, &wp, false);
   }
+}
+
+TEST_CASE("NBS on several threads (runs of bands each) equals all-pairs", "[nbs]") {
+  // Above the parallel threshold (src/dem/parallel.hpp) the bands are shared out among the
+  // threads; pairs across the edge between two threads' runs must be found exactly once.
+  const double rmin = 0.001, rmax = 0.003, margin = 0.0005, cell = 2 * rmax + margin;
+  Cloud c = random_cloud(31, 20000, rmin, rmax, 0.25);
+  for (double& x : c.x) x *= 8.0;  // ~10 bands
+  REQUIRE(static_cast<std::ptrdiff_t>(c.x.size()) > kParallelBlocks);
+  Scene s;
+  s.add_material(test::material(2500, 1e5));
+  test::segment(s, {-0.02, -0.005}, {2.05, -0.005});
+  const WallPieces wp = compile_walls(s.walls, cell, rmin);
+  for (const int threads : {2, 3}) {
+    INFO("threads " << threads);
+    omp_set_num_threads(threads);
+    compare(c, margin, &wp, false);
+  }
+  omp_set_num_threads(1);
 }
 
 // The search runs again when a block is half the margin from where the last search saw it (a

@@ -1,16 +1,22 @@
 #include "search/nbs.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "grow.hpp"
+#include "parallel.hpp"
 #include "search/search_common.hpp"
 
 namespace dem {
 
 std::size_t NbsSearch::memory_bytes() const {
-  return keyed_.capacity() * 8 + tmp_.capacity() * 8 + pts_.capacity() * sizeof(WalkBlock) +
-         start_.capacity() * 4 + cells_.capacity() * sizeof(Cell);
+  std::size_t bytes = keyed_.capacity() * 8 + tmp_.capacity() * 8 +
+                      pts_.capacity() * sizeof(WalkBlock) + start_.capacity() * 4 +
+                      cells_.capacity() * sizeof(Cell) + band_start_.capacity() * 8;
+  for (const auto& l : walk_lists_) bytes += l.capacity() * 8;
+  return bytes;
 }
 
 namespace {
@@ -155,78 +161,122 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   }
 
   // Pairs are written without a branch (the test's outcome is close to random) into the
-  // candidates' scratch, then sorted into block_pairs.
-  std::vector<std::uint64_t>& found = out.scratch;
-  std::size_t m = 0;
+  // candidates' scratch, then sorted into block_pairs. Bands are walked independently, so above
+  // the parallel threshold the threads take contiguous runs of bands (about the same number of
+  // blocks each), each writing its own list; the lists go one after the other into the scratch,
+  // and the sort by (i, j) below makes the result the same whatever the split.
   const double margin = in.margin;
-  auto room = [&](std::size_t more) {
-    if (m + more > found.size()) found.resize(std::max(found.size() + found.size() / 2, m + more));
-  };
-  auto emit = [&](const WalkBlock& A, const WalkBlock& B) {
-    const double dx = B.x - A.x, dy = B.y - A.y;  // as near_pair (search.hpp)
-    const double reach = A.r + B.r + margin;
-    found[m] = A.id < B.id ? pair_key(A.id, B.id) : pair_key(B.id, A.id);
-    m += dx * dx + dy * dy < reach * reach;
-  };
   const WalkBlock* P = pts_.data();
-  auto test_run = [&](const Cell& c, std::uint32_t begin, std::uint32_t end) {
-    room(std::size_t{c.end - c.begin} * (end - begin));
-    for (std::uint32_t p = c.begin; p < c.end; ++p)
-      for (std::uint32_t q = begin; q < end; ++q) emit(P[p], P[q]);
-  };
   auto by_key = [](const Cell& c, std::uint64_t k) { return c.key < k; };
-  // The occupied cell (row, col) of a neighbouring band, or null. `finger` only moves forward
-  // (the queries of one band's walk come in increasing key order): no binary search, which at
-  // 1e6 blocks would miss the cache on most of its steps.
-  auto find_cell = [&](std::size_t& finger, std::uint32_t row, std::uint32_t col) -> const Cell* {
-    const std::uint64_t k = walk_key(row, col);
-    while (finger < cells_.size() && cells_[finger].key < k) ++finger;
-    return finger < cells_.size() && cells_[finger].key == k ? &cells_[finger] : nullptr;
-  };
-  // Walk the cells band by band, row by row; `lower` points into the band's row below and only
-  // moves forward. A cell at a band's edge finds its neighbours across the edge by key.
   constexpr std::uint32_t last_in_band = (1u << kBandBits) - 1;
-  std::size_t row_begin = 0;             // first cell of the current (band, row)
-  std::size_t lower = 0, lower_end = 0;  // cells of (band, row - 1) (empty range if none)
-  std::size_t band_begin = 0;            // first cell of the current band
-  std::size_t left = 0, right = 0;       // fingers into the bands left and right of it
-  for (std::size_t c = 0; c < cells_.size(); ++c) {
-    const std::uint64_t key = cells_[c].key;
-    const std::uint32_t cy = cell_row(key), cx = cell_col(key);
-    if (c == 0 || cell_band(cells_[c - 1].key) != cell_band(key)) {  // a new band
-      left = band_begin;  // the previous band's first cell
-      band_begin = right = c;
+  // Walks cells [c_begin, c_end) (c_begin a band's first cell; prev_band its previous band's
+  // first cell) and writes the pairs into found[0, m); returns m.
+  auto walk = [&](std::size_t c_begin, std::size_t c_end, std::size_t prev_band,
+                  std::vector<std::uint64_t>& found) {
+    std::size_t m = 0;
+    auto room = [&](std::size_t more) {
+      if (m + more > found.size())
+        found.resize(std::max(found.size() + found.size() / 2, m + more));
+    };
+    auto emit = [&](const WalkBlock& A, const WalkBlock& B) {
+      const double dx = B.x - A.x, dy = B.y - A.y;  // as near_pair (search.hpp)
+      const double reach = A.r + B.r + margin;
+      found[m] = A.id < B.id ? pair_key(A.id, B.id) : pair_key(B.id, A.id);
+      m += dx * dx + dy * dy < reach * reach;
+    };
+    auto test_run = [&](const Cell& c, std::uint32_t begin, std::uint32_t end) {
+      room(std::size_t{c.end - c.begin} * (end - begin));
+      for (std::uint32_t p = c.begin; p < c.end; ++p)
+        for (std::uint32_t q = begin; q < end; ++q) emit(P[p], P[q]);
+    };
+    // The occupied cell (row, col) of a neighbouring band, or null. `finger` only moves forward
+    // (the queries of one band's walk come in increasing key order): no binary search, which at
+    // 1e6 blocks would miss the cache on most of its steps.
+    auto find_cell = [&](std::size_t& finger, std::uint32_t row, std::uint32_t col) -> const Cell* {
+      const std::uint64_t k = walk_key(row, col);
+      while (finger < cells_.size() && cells_[finger].key < k) ++finger;
+      return finger < cells_.size() && cells_[finger].key == k ? &cells_[finger] : nullptr;
+    };
+    // Walk the cells band by band, row by row; `lower` points into the band's row below and
+    // only moves forward. A cell at a band's edge finds its neighbours across the edge by key.
+    std::size_t row_begin = c_begin;       // first cell of the current (band, row)
+    std::size_t lower = 0, lower_end = 0;  // cells of (band, row - 1) (empty range if none)
+    std::size_t band_begin = prev_band;    // first cell of the current band
+    std::size_t left = 0, right = 0;       // fingers into the bands left and right of it
+    for (std::size_t c = c_begin; c < c_end; ++c) {
+      const std::uint64_t key = cells_[c].key;
+      const std::uint32_t cy = cell_row(key), cx = cell_col(key);
+      if (c == c_begin || cell_band(cells_[c - 1].key) != cell_band(key)) {  // a new band
+        left = band_begin;  // the previous band's first cell
+        band_begin = right = c;
+      }
+      if (c == c_begin || (cells_[c - 1].key >> kBandBits) != (key >> kBandBits)) {  // new row
+        const std::size_t prev_begin = row_begin;
+        const bool have_prev = c > c_begin &&
+                               (cells_[c - 1].key >> kBandBits) + 1 == (key >> kBandBits) &&
+                               cell_band(cells_[c - 1].key) == cell_band(key);
+        row_begin = c;
+        lower = have_prev ? prev_begin : c;
+        lower_end = c;
+      }
+      const Cell& cell = cells_[c];
+      // The cell's earlier blocks and the whole left cell (the previous cell of the walk, when
+      // it is the left neighbour) are one run of pts_: each block against the run before it.
+      const std::uint32_t run =
+          c > row_begin && cell_col(cells_[c - 1].key) + 1 == cx ? cells_[c - 1].begin : cell.begin;
+      room(std::size_t{cell.end - run} * (cell.end - cell.begin));
+      for (std::uint32_t p = cell.begin; p < cell.end; ++p)
+        for (std::uint32_t q = run; q < p; ++q) emit(P[p], P[q]);
+      // Lower-left, lower and lower-right within the band: consecutive cells, one run of pts_.
+      while (lower < lower_end && cell_col(cells_[lower].key) + 1 < cx) ++lower;  // to cx - 1
+      std::size_t d = lower;
+      while (d < lower_end && cell_col(cells_[d].key) <= cx + 1) ++d;
+      if (d > lower) test_run(cell, cells_[lower].begin, cells_[d - 1].end);
+      // Across the band's edges, by key.
+      const std::uint32_t in_band = cx & last_in_band;
+      if (in_band == 0 && cx > 0) {  // lower left, then left (increasing keys)
+        if (cy > 0)
+          if (const Cell* e = find_cell(left, cy - 1, cx - 1)) test_run(cell, e->begin, e->end);
+        if (const Cell* e = find_cell(left, cy, cx - 1)) test_run(cell, e->begin, e->end);
+      }
+      if (in_band == last_in_band && cy > 0 && cx + 1 != 0)  // lower right
+        if (const Cell* e = find_cell(right, cy - 1, cx + 1)) test_run(cell, e->begin, e->end);
     }
-    if (c == 0 || (cells_[c - 1].key >> kBandBits) != (key >> kBandBits)) {  // new (band, row)
-      const std::size_t prev_begin = row_begin;
-      const bool have_prev = c > 0 && (cells_[c - 1].key >> kBandBits) + 1 == (key >> kBandBits) &&
-                             cell_band(cells_[c - 1].key) == cell_band(key);
-      row_begin = c;
-      lower = have_prev ? prev_begin : c;
-      lower_end = c;
-    }
-    const Cell& cell = cells_[c];
-    // The cell's earlier blocks and the whole left cell (the previous cell of the walk, when it
-    // is the left neighbour) are one run of pts_: each block against the run before it.
-    const std::uint32_t run =
-        c > row_begin && cell_col(cells_[c - 1].key) + 1 == cx ? cells_[c - 1].begin : cell.begin;
-    room(std::size_t{cell.end - run} * (cell.end - cell.begin));
-    for (std::uint32_t p = cell.begin; p < cell.end; ++p)
-      for (std::uint32_t q = run; q < p; ++q) emit(P[p], P[q]);
-    // Lower-left, lower and lower-right within the band: consecutive cells, one run of pts_.
-    while (lower < lower_end && cell_col(cells_[lower].key) + 1 < cx) ++lower;  // skip to cx - 1
-    std::size_t d = lower;
-    while (d < lower_end && cell_col(cells_[d].key) <= cx + 1) ++d;
-    if (d > lower) test_run(cell, cells_[lower].begin, cells_[d - 1].end);
-    // Across the band's edges, by key.
-    const std::uint32_t in_band = cx & last_in_band;
-    if (in_band == 0 && cx > 0) {  // lower left, then left (increasing keys)
-      if (cy > 0)
-        if (const Cell* e = find_cell(left, cy - 1, cx - 1)) test_run(cell, e->begin, e->end);
-      if (const Cell* e = find_cell(left, cy, cx - 1)) test_run(cell, e->begin, e->end);
-    }
-    if (in_band == last_in_band && cy > 0 && cx + 1 != 0)  // lower right
-      if (const Cell* e = find_cell(right, cy - 1, cx + 1)) test_run(cell, e->begin, e->end);
+    return m;
+  };
+  // The bands' first cells, and the threads' runs of bands.
+  band_start_.clear();
+  for (std::size_t c = 0; c < cells_.size(); ++c)
+    if (c == 0 || cell_band(cells_[c - 1].key) != cell_band(cells_[c].key))
+      band_start_.push_back(c);
+  const std::size_t nbands = band_start_.size();
+  band_start_.push_back(cells_.size());
+  const int team = static_cast<std::ptrdiff_t>(in.n) > kParallelBlocks && nbands > 1
+                       ? std::min<int>(omp_get_max_threads(), static_cast<int>(nbands))
+                       : 1;
+  std::vector<std::size_t> first_band(static_cast<std::size_t>(team) + 1, nbands);
+  first_band[0] = 0;
+  for (int t = 1, b = 0; t < team; ++t) {  // the band whose first block is nearest t n / team
+    const std::size_t goal = in.n * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
+    while (b + 1 < static_cast<int>(nbands) && cells_[band_start_[b + 1]].begin <= goal) ++b;
+    first_band[t] = std::max<std::size_t>(first_band[t - 1], static_cast<std::size_t>(b));
+  }
+  if (walk_lists_.size() < static_cast<std::size_t>(team)) walk_lists_.resize(team);
+  std::vector<std::size_t> found_in(static_cast<std::size_t>(team), 0);
+#pragma omp parallel num_threads(team) if (team > 1)
+  for (int t = omp_get_thread_num(); t < team; t += omp_get_num_threads()) {
+    const std::size_t b0 = first_band[t], b1 = first_band[t + 1];
+    if (b0 >= b1) continue;
+    std::vector<std::uint64_t>& list = t == 0 ? out.scratch : walk_lists_[t];
+    found_in[t] = walk(band_start_[b0], band_start_[b1], b0 > 0 ? band_start_[b0 - 1] : 0, list);
+  }
+  std::vector<std::uint64_t>& found = out.scratch;
+  std::size_t m = found_in[0];
+  for (int t = 1; t < team; ++t) {
+    if (found.size() < m + found_in[t]) found.resize(m + found_in[t]);
+    std::copy_n(walk_lists_[t].begin(), found_in[t],
+                found.begin() + static_cast<std::ptrdiff_t>(m));
+    m += found_in[t];
   }
 
   if (in.walls && !in.walls->pieces.empty()) {

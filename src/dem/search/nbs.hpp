@@ -41,6 +41,8 @@ class NbsSearch final : public Search {
     std::uint32_t id;
   };
   std::vector<WalkBlock> pts_;  // the blocks in walk order, copied (the walk reads them in turn)
+  std::vector<std::size_t> band_start_;                 // each band's first cell (+ the end)
+  std::vector<std::vector<std::uint64_t>> walk_lists_;  // threads 1.. write their pairs here
 };
 
 }  // namespace dem
