@@ -33,6 +33,7 @@ add_dependencies(test_bad_inputs sand-run)
 sand_test(test_static unit)
 sand_test(test_incline unit)
 sand_test(test_nbs unit)
+sand_test(test_pair_kernel unit)
 sand_test(test_energy unit)
 sand_test(test_determinism unit)
 # Two OpenMP threads on a machine that is running other tests: sleep at barriers, not spin.

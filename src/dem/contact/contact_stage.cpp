@@ -6,6 +6,7 @@
 
 #include "block_ranges.hpp"
 #include "contact/disc_disc.hpp"
+#include "contact/disc_disc_x2.hpp"
 #include "contact/disc_wall.hpp"
 #include "contact/effect_kernels.hpp"
 #include "contact/poly_kernels.hpp"
@@ -27,6 +28,13 @@ namespace {
 template <bool D, bool F, bool One>
 void pairs_kernel(World& w, std::size_t c, KernelEnergy& en) {
   const PairScatter out = begin_block_chunk(w, c);
+#if defined(__SSE2__)
+  if constexpr (One) {  // two pairs at a time (contact/disc_disc_x2.hpp): the same results
+    disc_disc_range_x2<D, F>(w.hot.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c],
+                             w.pair_chunk[c + 1], out, en);
+    return;
+  }
+#endif
   disc_disc_range<D, F, One>(w.s.blocks, w.hot.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c],
                              w.pair_chunk[c + 1], out, en);
 }

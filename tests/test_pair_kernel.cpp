@@ -1,0 +1,116 @@
+// The two-pairs-at-a-time disc kernel (contact/disc_disc_x2.hpp) gives bit for bit what the
+// scalar kernel (contact/disc_disc.hpp) gives: the pairs' history and forces, the blocks' sums,
+// the forces sent to later chunks, the energy dissipated and the contact count, for each of the
+// four kernels (dashpot or not, friction or not), on states of a cloud falling into a box
+// (lasting contacts, first touches and releases inside the step, pairs far apart), over ranges
+// of even and odd length.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+
+#include "contact/disc_disc.hpp"
+#include "contact/disc_disc_x2.hpp"
+#include "helpers.hpp"
+#include "world.hpp"
+
+using namespace dem;
+
+#if defined(__SSE2__)
+namespace {
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+struct Outcome {
+  BlockPairs pairs;
+  std::vector<BlockForce> sums;
+  std::vector<ForeignForce> foreign;
+  KernelEnergy energy;
+};
+
+template <bool D, bool F, bool kX2>
+Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t begin,
+                   std::size_t end, std::int32_t own_end) {
+  Outcome o;
+  o.pairs = w.s.pairs;
+  o.sums.assign(w.s.blocks.size(), BlockForce{});
+  const PairScatter out{o.sums.data(), own_end, &o.foreign};
+  if constexpr (kX2)
+    disc_disc_range_x2<D, F>(hot.data(), o.pairs, w.table, w.dt, begin, end, out, o.energy);
+  else
+    disc_disc_range<D, F, true>(w.s.blocks, hot.data(), o.pairs, w.table, w.dt, begin, end, out,
+                                o.energy);
+  return o;
+}
+
+template <bool D, bool F>
+void compare_kernels(const World& w, const std::vector<HotBlock>& hot) {
+  const std::size_t np = w.s.pairs.size();
+  const std::int32_t n = static_cast<std::int32_t>(w.s.blocks.size());
+  for (const std::size_t begin : {std::size_t{0}, std::size_t{1}}) {
+    for (const std::int32_t own_end : {n, n / 2}) {  // n / 2: half the partners are foreign
+      INFO("dashpot " << D << " friction " << F << " begin " << begin << " own_end " << own_end);
+      const Outcome a = run_kernel<D, F, false>(w, hot, begin, np, own_end);
+      const Outcome b = run_kernel<D, F, true>(w, hot, begin, np, own_end);
+      CHECK(same_bits(a.pairs.active, b.pairs.active));
+      CHECK(same_bits(a.pairs.ft, b.pairs.ft));
+      CHECK(same_bits(a.pairs.fn, b.pairs.fn));
+      CHECK(same_bits(a.sums, b.sums));
+      REQUIRE(a.foreign.size() == b.foreign.size());
+      for (std::size_t k = 0; k < a.foreign.size(); ++k) {
+        const ForeignForce &x = a.foreign[k], &y = b.foreign[k];
+        CHECK((x.j == y.j && std::memcmp(&x.fx, &y.fx, 3 * sizeof(double)) == 0));
+      }
+      CHECK(std::memcmp(&a.energy.dissipated, &b.energy.dissipated, sizeof(double)) == 0);
+      CHECK(a.energy.contacts == b.energy.contacts);
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("the two-lane disc kernel equals the scalar one bit for bit", "[contacts]") {
+  // 600 discs dropped in rows into a box, with damping and friction: at the sampled steps some
+  // pairs touch lastingly, some touch or separate inside the step, some are far apart.
+  Scene s;
+  s.add_material(test::material(2500, 1e5, 0.5, 0.5));
+  test::polyline(s, {{0, 0.3}, {0, 0}, {0.12, 0}, {0.12, 0.3}});
+  for (int row = 0; row < 30; ++row)
+    for (int k = 0; k < 20; ++k)
+      test::disc(s, 0.004 + 0.0056 * k + 0.001 * (row % 2), 0.004 + 0.006 * row,
+                 0.0022 + 0.0003 * ((k * 7 + row * 3) % 5), {0.05 * ((k % 3) - 1.0), -0.3});
+  Simulation sim(s);
+  int far = 0, window = 0, lasting = 0;
+  for (int snapshot = 0; snapshot < 4; ++snapshot) {
+    sim.run(1500);
+    const World& w = sim.world();
+    const BlockArrays& B = w.s.blocks;
+    std::vector<HotBlock> hot(B.size());
+    for (std::size_t k = 0; k < B.size(); ++k)
+      hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+    const BlockPairs& P = w.s.pairs;
+    for (std::size_t p = 0; p < P.size(); ++p) {  // which path each pair takes (the scalar tests)
+      const HotBlock &a = hot[P.i[p]], &b = hot[P.j[p]];
+      const double dx = b.x - a.x, dy = b.y - a.y, rsum = a.radius + b.radius;
+      const double dvx = b.vx - a.vx, dvy = b.vy - a.vy, d2 = dx * dx + dy * dy;
+      const double reach = rsum + 0.5 * w.dt * std::sqrt(dvx * dvx + dvy * dvy);
+      if (d2 >= rsum * rsum && !P.active[p] && d2 >= reach * reach) {
+        ++far;
+        continue;
+      }
+      const double d = std::sqrt(d2), delta = rsum - d;
+      const double vn = (dvx * dx + dvy * dy) / d, h = 0.5 * std::abs(vn) * w.dt;
+      ++(std::abs(delta) < h ? window : lasting);
+    }
+    compare_kernels<true, true>(w, hot);
+    compare_kernels<true, false>(w, hot);
+    compare_kernels<false, true>(w, hot);
+    compare_kernels<false, false>(w, hot);
+  }
+  INFO("far " << far << " window " << window << " lasting " << lasting);
+  CHECK(far > 100);
+  CHECK(window > 0);
+  CHECK(lasting > 1000);
+}
+#endif
