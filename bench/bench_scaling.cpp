@@ -1,7 +1,7 @@
 // bench_scaling: particle-steps per second versus the number of discs (issue #8: within 20 %
 // from 10,000 to 1,000,000 discs), and bytes per disc.
 // Usage: bench_scaling [steps=100] [max_n=1000000] [threads=1] [--rounds R=3] [--csv FILE]
-//                      [--png FILE] [--reorder K] [--shuffle] [--min N]
+//                      [--png FILE] [--reorder K] [--shuffle] [--min N] [--warmup W=100]
 // Every pile is the same physical state: the settled 10,000-disc benchmark tile (bench/pile.hpp,
 // 100 x 100 discs) repeated side by side in one box, so a pile of N discs is N / 10,000 tiles
 // wide and 100 discs high (a pile 1,000 discs high would squeeze its bottom discs by 80 % of a
@@ -67,11 +67,11 @@ struct Pile {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int steps = 100, max_n = 1000000, threads = 1, reorder = 0, min_n = 0, rounds = 3;
+  int steps = 100, max_n = 1000000, threads = 1, reorder = 0, min_n = 0, rounds = 3, warmup = 100;
   bool shuffle = false;
   std::string csv, png;
   if (!bench::Args("bench_scaling [steps] [max_n] [threads] [--rounds R] [--csv F] [--png F] "
-                   "[--reorder K] [--shuffle] [--min N]")
+                   "[--reorder K] [--shuffle] [--min N] [--warmup W]")
            .positional(steps)
            .positional(max_n)
            .positional(threads)
@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
            .option("--rounds", rounds)
            .flag("--shuffle", shuffle)
            .option("--min", min_n)
+           .option("--warmup", warmup)
            .parse(argc, argv))
     return 2;
   rounds = std::max(1, rounds);
@@ -102,7 +103,8 @@ int main(int argc, char** argv) {
     Pile p;
     p.n = n;
     p.sim = std::make_unique<dem::Simulation>(std::move(s), opt);
-    p.sim->run(100);  // the seams between tiles settle; the first searches and allocations
+    // Untimed: the seams between tiles settle; the first searches and allocations.
+    p.sim->run(static_cast<std::uint64_t>(std::max(0, warmup)));
     for (const auto& st : p.sim->profile()) p.stage0.push_back(st.seconds);
     piles.push_back(std::move(p));
   }
