@@ -81,6 +81,9 @@ struct World {
   std::vector<std::size_t> block_cut;
   std::vector<std::size_t> chunk_cut,
       wall_cut;  // each thread's block / wall chunks (contact stage)
+  // Seconds each block chunk's contacts took (smoothed over steps; the chunks' times this step
+  // and the cut's prefix sums: scratch), for the contact stage's cut with several threads.
+  std::vector<double> chunk_cost, chunk_time, cut_prefix;
   std::vector<BlockForce>
       pair_sums;  // this step's disc-pair force on each block (pair_scatter.hpp)
   std::vector<std::size_t> pair_chunk;  // first pair of each block chunk (+ the end)

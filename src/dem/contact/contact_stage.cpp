@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 
 #include "block_ranges.hpp"
 #include "contact/disc_disc.hpp"
@@ -50,27 +51,36 @@ void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {
 
 namespace {
 // The contact stage's cut: w.chunk_cut (team + 1 block chunk indices) so each range of chunks
-// holds about the same disc pairs plus wall contacts, the same cut in blocks into w.block_cut
-// (block_ranges.hpp), and w.wall_cut (team + 1 wall chunk indices), each wall chunk going to
-// the range that holds its first contact's block. Wall contacts are sorted by block
-// (Incidence::wall_offset).
+// takes about the same time, the same cut in blocks into w.block_cut (block_ranges.hpp), and
+// w.wall_cut (team + 1 wall chunk indices), each wall chunk going to the range that holds its
+// first contact's block (wall contacts are sorted by block: Incidence::wall_offset). A chunk's
+// time is what its pairs and wall chunks took over the last steps (w.chunk_cost, smoothed):
+// pairs differ in cost (far apart, touching, in the step's window), so equal counts are not
+// equal work; before any timing, the counts of disc pairs plus wall contacts.
 void cut_work(World& w, std::size_t cb, int team) {
   const std::size_t n = w.s.blocks.size(), nw = w.s.wall_contacts.size();
   const std::size_t t = static_cast<std::size_t>(team);
   const std::vector<std::int32_t>& woff = w.incidence.wall_offset;
   const bool walls_known = woff.size() == n + 1;
-  auto done_by = [&](std::size_t c) {  // contacts of the block chunks before chunk c
-    const std::size_t b = std::min(n, c * kBlockChunk);
-    return w.pair_chunk[c] + (walls_known ? static_cast<std::size_t>(woff[b]) : 0);
-  };
+  const bool timed = w.chunk_cost.size() == cb;
+  std::vector<double>& pre = w.cut_prefix;  // the work of the block chunks before chunk c
+  pre.assign(cb + 1, 0.0);
+  for (std::size_t c = 0; c < cb; ++c) {
+    const std::size_t b = c * kBlockChunk, e = std::min(n, b + kBlockChunk);
+    const double count =
+        static_cast<double>(w.pair_chunk[c + 1] - w.pair_chunk[c] +
+                            (walls_known ? static_cast<std::size_t>(woff[e] - woff[b]) : 0));
+    pre[c + 1] = pre[c] + (timed ? w.chunk_cost[c] : count);
+  }
+  auto done_by = [&](std::size_t c) { return pre[c]; };
   w.chunk_cut.assign(t + 1, cb);
   w.block_cut.assign(t + 1, n);
   w.wall_cut.assign(t + 1, (nw + kChunk - 1) / kChunk);
   w.chunk_cut[0] = w.block_cut[0] = w.wall_cut[0] = 0;
-  const std::size_t total = done_by(cb);
+  const double total = done_by(cb);
   std::size_t c = 0;
   for (std::size_t q = 1; q < t; ++q) {
-    const std::size_t goal = total * q / t;
+    const double goal = total * static_cast<double>(q) / static_cast<double>(t);
     while (c < cb && done_by(c + 1) <= goal) ++c;
     if (c < cb && goal - done_by(c) > done_by(c + 1) - goal) ++c;  // the nearer chunk edge
     w.chunk_cut[q] = c;
@@ -155,7 +165,12 @@ void ContactStage::run(World& w) {
   w.chunk_diss.assign(chunks, 0.0);
   w.chunk_contacts.assign(chunks, 0);
   auto* self = this;
+  // With several threads each chunk is timed, for the next step's cut (cut_work).
+  const bool timing = team > 1;
+  if (timing) w.chunk_time.assign(c1, 0.0);
   auto chunk = [&](std::size_t uc) {
+    const auto t0 =
+        timing ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     KernelEnergy e;
     if (uc < c0)
       self->pairs_(w, uc, e);
@@ -167,6 +182,9 @@ void ContactStage::run(World& w) {
       self->poly_walls_(w, (uc - c2) * kPolyChunk, std::min(npw, (uc - c2 + 1) * kPolyChunk), e);
     w.chunk_diss[uc] = e.dissipated;
     w.chunk_contacts[uc] = e.contacts;
+    if (timing && uc < c1)
+      w.chunk_time[uc] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const std::size_t *chunk_cut = w.chunk_cut.data(), *wall_cut = w.wall_cut.data();
 #pragma omp parallel num_threads(team) if (team > 1)
@@ -178,6 +196,15 @@ void ContactStage::run(World& w) {
 #pragma omp for schedule(dynamic, 1) nowait
     for (std::ptrdiff_t c = static_cast<std::ptrdiff_t>(c1); c < chunks; ++c)
       chunk(static_cast<std::size_t>(c));
+  }
+  if (timing) {  // each block chunk's time, with the wall chunks that start among its blocks
+    for (std::size_t q = c0; q < c1; ++q)
+      w.chunk_time[static_cast<std::size_t>(w.s.wall_contacts.block[(q - c0) * kChunk]) /
+                   kBlockChunk] += w.chunk_time[q];
+    if (w.chunk_cost.size() != cb) w.chunk_cost.assign(cb, -1.0);
+    for (std::size_t c = 0; c < cb; ++c)
+      w.chunk_cost[c] =
+          w.chunk_cost[c] < 0.0 ? w.chunk_time[c] : 0.75 * w.chunk_cost[c] + 0.25 * w.chunk_time[c];
   }
   // The pairs whose j lies beyond the chunk of their i: chunk by chunk, in pair order.
   BlockForce* sums = w.pair_sums.data();

@@ -15,7 +15,7 @@
 
 namespace dem {
 
-inline constexpr std::size_t kBlockChunk = 4096;  // blocks per fixed chunk
+inline constexpr std::size_t kBlockChunk = 2048;  // blocks per fixed chunk
 
 struct BlockForce {
   double fx = 0.0, fy = 0.0, tq = 0.0;  // N, N m: this step's sum of the block's disc pairs
