@@ -152,22 +152,22 @@ void disc_disc_range_x2(const HotBlock* hot, BlockPairs& P, const PairTable& tab
     const __m128d fy = _mm_add_pd(_mm_mul_pd(fn, ny), _mm_mul_pd(ft, nx));
     const __m128d ti = _mm_mul_pd(_mm_xor_pd(li, sign), ft);
     const __m128d tj = _mm_mul_pd(_mm_xor_pd(lj, sign), ft);
+    // Each lane's results, in pair order, as the scalar kernel writes them.
+    alignas(16) double r_dis[2], r_ft[2], r_fn[2], r_fx[2], r_fy[2], r_ti[2], r_tj[2];
+    _mm_store_pd(r_dis, dis), _mm_store_pd(r_ft, ft), _mm_store_pd(r_fn, fn);
+    _mm_store_pd(r_fx, fx), _mm_store_pd(r_fy, fy), _mm_store_pd(r_ti, ti), _mm_store_pd(r_tj, tj);
     const int touch = _mm_movemask_pd(touching);
-    if (!far0) {
-      diss += lane0(dis);
-      pact[p] = (touch & 1) != 0, pft[p] = lane0(ft), pfn[p] = lane0(fn);
-      if (touch & 1) {
-        ++contacts;
-        sink.add(i0, j0, lane0(fx), lane0(fy), lane0(ti), lane0(tj));
-      }
-    }
-    if (!far1) {
-      diss += lane1(dis);
-      pact[q] = (touch & 2) != 0, pft[q] = lane1(ft), pfn[q] = lane1(fn);
-      if (touch & 2) {
-        ++contacts;
-        sink.add(i1, j1, lane1(fx), lane1(fy), lane1(ti), lane1(tj));
-      }
+    const bool far[2] = {far0, far1};
+    const std::size_t at[2] = {p, q};
+    const int bi[2] = {i0, i1}, bj[2] = {j0, j1};
+    for (int l = 0; l < 2; ++l) {
+      if (far[l]) continue;
+      const bool t = (touch >> l) & 1;
+      diss += r_dis[l];
+      pact[at[l]] = t, pft[at[l]] = r_ft[l], pfn[at[l]] = r_fn[l];
+      if (!t) continue;
+      ++contacts;
+      sink.add(bi[l], bj[l], r_fx[l], r_fy[l], r_ti[l], r_tj[l]);
     }
   }
   e.dissipated += diss;
