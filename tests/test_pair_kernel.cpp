@@ -99,9 +99,12 @@ TEST_CASE("the two-lane disc kernel equals the scalar one bit for bit", "[contac
         ++far;
         continue;
       }
+      // The dashpot kernel's test for a lasting contact (linear_cundall.hpp); the others take
+      // the scalar law in the window.
       const double d = std::sqrt(d2), delta = rsum - d;
       const double vn = (dvx * dx + dvy * dy) / d, h = 0.5 * std::abs(vn) * w.dt;
-      ++(std::abs(delta) < h ? window : lasting);
+      const double shifted = delta - P.cn[p] * vn * w.table.table[0].inv_kn;
+      ++((vn < 0.0 ? delta : shifted) >= h ? lasting : window);
     }
     compare_kernels<true, true>(w, hot);
     compare_kernels<true, false>(w, hot);

@@ -1,6 +1,6 @@
 // Which blocks each thread works on in the per-block loops (drift, force gather, kick).
 // Rationale: on this kind of machine a cache line written by one core and read by the other
-// costs 1.5-2 times a line the reader wrote itself, and the step passes the same blocks through
+// costs 1.3-2 times a line the reader wrote itself, and the step passes the same blocks through
 // several loops. So every loop gives a thread the same blocks: the contiguous ranges whose disc
 // pairs and wall contacts that thread computes in the contact stage, cut there so the threads
 // take about the same time (contact_stage.cpp: cut_work). Each loop is element by element, so which

@@ -72,17 +72,16 @@ void cut_work(World& w, std::size_t cb, int team) {
                             (walls_known ? static_cast<std::size_t>(woff[e] - woff[b]) : 0));
     pre[c + 1] = pre[c] + (timed ? w.chunk_cost[c] : count);
   }
-  auto done_by = [&](std::size_t c) { return pre[c]; };
   w.chunk_cut.assign(t + 1, cb);
   w.block_cut.assign(t + 1, n);
   w.wall_cut.assign(t + 1, (nw + kChunk - 1) / kChunk);
   w.chunk_cut[0] = w.block_cut[0] = w.wall_cut[0] = 0;
-  const double total = done_by(cb);
+  const double total = pre[cb];
   std::size_t c = 0;
   for (std::size_t q = 1; q < t; ++q) {
     const double goal = total * static_cast<double>(q) / static_cast<double>(t);
-    while (c < cb && done_by(c + 1) <= goal) ++c;
-    if (c < cb && goal - done_by(c) > done_by(c + 1) - goal) ++c;  // the nearer chunk edge
+    while (c < cb && pre[c + 1] <= goal) ++c;
+    if (c < cb && goal - pre[c] > pre[c + 1] - goal) ++c;  // the nearer chunk edge
     w.chunk_cut[q] = c;
     w.block_cut[q] = std::min(n, c * kBlockChunk);
     const std::size_t first = walls_known ? static_cast<std::size_t>(woff[w.block_cut[q]]) : nw;
@@ -146,8 +145,8 @@ void ContactStage::run(World& w) {
   const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>(c2 + cpw);
   if (poly_pairs_) update_poly_world(w);
   // Which thread takes which chunks: each a contiguous range of block chunks with their disc
-  // pairs and the wall chunks that start among its blocks, cut so that every range holds about
-  // the same number of contacts (block_ranges.hpp: the per-block loops use the same ranges).
+  // pairs and the wall chunks that start among its blocks, cut so that every range takes about
+  // the same time (cut_work; block_ranges.hpp: the per-block loops use the same ranges).
   // Any cut gives the same results: chunks are fixed, and so is the order of their sums.
   const int team = work > kParallelPairs ? std::max(1, omp_get_max_threads()) : 1;
   cut_work(w, cb, team);
@@ -275,13 +274,11 @@ void gather(World& w) {
                     }
                     if constexpr (kGravity) sx += mass[k] * gx, sy += mass[k] * gy;
                     fx[k] = sx, fy[k] = sy, tq[k] = st;
-                    if constexpr (kKick) {  // KickStage's arithmetic, on the same values
-                      vx[k] += sx * im[k] * h, vy[k] += sy * im[k] * h, om[k] += st * ii[k] * h;
-                      bad |= !finite_sum(vx[k], vy[k], om[k]);
-                    }
+                    if constexpr (kKick)  // the kick stage's arithmetic (leapfrog.hpp)
+                      bad |= !half_kick(vx[k], vy[k], om[k], sx, sy, st, im[k], ii[k], h);
                   }
                 });
-  if (bad) throw_not_finite(w);
+  if (bad) throw_if_not_finite(w);
 }
 }  // namespace
 

@@ -11,7 +11,7 @@
 
 namespace dem {
 
-void throw_not_finite(const World& w) {
+void throw_if_not_finite(const World& w) {
   const BlockArrays& B = w.s.blocks;
   for (std::size_t k = 0; k < B.size(); ++k) {
     const double v[5] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k]};
@@ -61,7 +61,7 @@ void DriftStage::run(World& w) {
   // the largest: a rattler bouncing in its cage, or a different block fastest at each step, does
   // not use up the margin.
   w.moved += std::sqrt(vmax2) * dt;
-  if (!(w.moved + w.travel <= 0.5 * w.margin)) {  // NaN too: the kick names the block
+  if (!(w.moved + w.travel <= 0.5 * w.margin)) {  // NaN too (the positions' check names it)
     if (w.search_x.size() == static_cast<std::size_t>(n)) {
       const double *sx = w.search_x.data(), *sy = w.search_y.data();
       double d2max = 0.0;
@@ -81,7 +81,7 @@ void DriftStage::run(World& w) {
   }
   w.s.time += dt;
   w.s.steps += 1;
-  if (!std::isfinite(sum)) throw_not_finite(w);  // the step's number, as the kick would name it
+  if (!std::isfinite(sum)) throw_if_not_finite(w);  // the step's number, as the kick would name it
 }
 
 void KickStage::run(World& w) {
@@ -98,12 +98,10 @@ void KickStage::run(World& w) {
   for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
                 [&](std::size_t b, std::size_t e) {
                   for (std::size_t k = b; k < e; ++k) {
-                    vx[k] += fx[k] * im[k] * h, vy[k] += fy[k] * im[k] * h;
-                    om[k] += tq[k] * ii[k] * h;
-                    bad |= !finite_sum(vx[k], vy[k], om[k]);
+                    bad |= !half_kick(vx[k], vy[k], om[k], fx[k], fy[k], tq[k], im[k], ii[k], h);
                   }
                 });
-  if (bad) throw_not_finite(w);
+  if (bad) throw_if_not_finite(w);
 }
 
 }  // namespace dem

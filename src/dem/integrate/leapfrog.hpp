@@ -23,9 +23,18 @@ inline bool finite_sum(double a, double b, double c) {
   return probe == 0.0;
 }
 
+// The kick's half step for one block (v += F/m dt/2, spin += T/I dt/2): KickStage and the force
+// stage's pass with the kick (contact/contact_stage.cpp) share it, so both compute the same bits.
+// False when a result is not finite.
+inline bool half_kick(double& vx, double& vy, double& om, double fx, double fy, double tq,
+                      double im, double ii, double h) {
+  vx += fx * im * h, vy += fy * im * h, om += tq * ii * h;
+  return finite_sum(vx, vy, om);
+}
+
 // Throws UnstableError naming the first block with a position, velocity or spin that is not
 // finite (called once a loop has seen a sign of one); returns if there is none.
-void throw_not_finite(const World& w);
+void throw_if_not_finite(const World& w);
 
 class DriftStage final : public Stage {
  public:
