@@ -32,6 +32,20 @@ std::uint64_t hash_after(Scene s, int threads, int steps) {
   sim.run(steps);
   return sim.state_hash();
 }
+// What the state hash leaves out but the search computes: the energy dissipated by the merges
+// (dropped springs) and by the contacts, the critical step from the last search, the searches.
+struct Tallies {
+  std::uint64_t hash = 0, searches = 0;
+  double dissipated = 0.0, critical_dt = 0.0;
+  bool operator==(const Tallies&) const = default;
+};
+Tallies tallies_after(Scene s, int threads, int steps) {
+  SimulationOptions o;
+  o.threads = threads;
+  Simulation sim(std::move(s), o);
+  sim.run(steps);
+  return {sim.state_hash(), sim.searches(), sim.energy().dissipated, sim.current_critical_dt()};
+}
 }  // namespace
 
 TEST_CASE("the same scene gives bit-identical states", "[determinism]") {
@@ -97,11 +111,15 @@ TEST_CASE("bit-identical with 1 and 2 threads where the loops really run in para
     INFO((effects ? "rolling, cohesion, polygons, local damping, fluid" : "discs"));
     const Scene s = big_pile(effects);
     REQUIRE(s.blocks.size() > 16384);
-    const auto one = hash_after(s, 1, 150);
-    CHECK(hash_after(s, 2, 150) == one);
+    const Tallies one = tallies_after(s, 1, 150);
+    REQUIRE(one.searches > 1);  // searches after the first, merging into lists with history
+    REQUIRE(one.dissipated > 0.0);
+    const Tallies two = tallies_after(s, 2, 150);
+    CHECK(two.hash == one.hash);
+    CHECK(two == one);
     // Three parts (more threads than this machine's cores): the contact stage's cut and the
     // per-block loops' ranges (block_ranges.hpp) with an odd count.
-    CHECK(hash_after(s, 3, 150) == one);
+    CHECK(tallies_after(s, 3, 150) == one);
   }
   omp_set_num_threads(1);
 }

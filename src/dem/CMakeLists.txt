@@ -10,6 +10,7 @@ add_library(sand_dem STATIC
   search/all_pairs.cpp
   search/full_grid.cpp
   search/nbs.cpp
+  search/key_sort.cpp
   search/search_stage.cpp
   search/reorder_stage.cpp
   contact/restitution.cpp

@@ -76,8 +76,8 @@ struct World {
   double step_dissipated = 0.0;  // J, this step (adaptive damping reads it)
   int step_contacts = 0;
   std::vector<HotBlock> hot;  // packed copy of what the pair loop reads (contact stage)
-  // Each thread's blocks in the per-block loops (block_ranges.hpp): count + 1 indices, set by
-  // the contact stage.
+  // Each thread's blocks in the per-block loops (block_ranges.hpp): count + 1 indices, an even
+  // cut.
   std::vector<std::size_t> block_cut;
   std::vector<std::size_t> chunk_cut,
       wall_cut;  // each thread's block / wall chunks (contact stage)

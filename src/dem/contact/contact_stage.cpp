@@ -51,8 +51,7 @@ void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {
 
 namespace {
 // The contact stage's cut: w.chunk_cut (team + 1 block chunk indices) so each range of chunks
-// takes about the same time, the same cut in blocks into w.block_cut (block_ranges.hpp), and
-// w.wall_cut (team + 1 wall chunk indices), each wall chunk going to the range that holds its
+// takes about the same time, and w.wall_cut (team + 1 wall chunk indices), each wall chunk going to the range that holds its
 // first contact's block (wall contacts are sorted by block: Incidence::wall_offset). A chunk's
 // time is what its pairs and wall chunks took over the last steps (w.chunk_cost, smoothed):
 // pairs differ in cost (far apart, touching, in the step's window), so equal counts are not
@@ -73,9 +72,8 @@ void cut_work(World& w, std::size_t cb, int team) {
     pre[c + 1] = pre[c] + (timed ? w.chunk_cost[c] : count);
   }
   w.chunk_cut.assign(t + 1, cb);
-  w.block_cut.assign(t + 1, n);
   w.wall_cut.assign(t + 1, (nw + kChunk - 1) / kChunk);
-  w.chunk_cut[0] = w.block_cut[0] = w.wall_cut[0] = 0;
+  w.chunk_cut[0] = w.wall_cut[0] = 0;
   const double total = pre[cb];
   std::size_t c = 0;
   for (std::size_t q = 1; q < t; ++q) {
@@ -83,8 +81,8 @@ void cut_work(World& w, std::size_t cb, int team) {
     while (c < cb && pre[c + 1] <= goal) ++c;
     if (c < cb && goal - pre[c] > pre[c + 1] - goal) ++c;  // the nearer chunk edge
     w.chunk_cut[q] = c;
-    w.block_cut[q] = std::min(n, c * kBlockChunk);
-    const std::size_t first = walls_known ? static_cast<std::size_t>(woff[w.block_cut[q]]) : nw;
+    const std::size_t block = std::min(n, c * kBlockChunk);
+    const std::size_t first = walls_known ? static_cast<std::size_t>(woff[block]) : nw;
     w.wall_cut[q] = (first + kChunk - 1) / kChunk;
   }
 }
@@ -146,7 +144,7 @@ void ContactStage::run(World& w) {
   if (poly_pairs_) update_poly_world(w);
   // Which thread takes which chunks: each a contiguous range of block chunks with their disc
   // pairs and the wall chunks that start among its blocks, cut so that every range takes about
-  // the same time (cut_work; block_ranges.hpp: the per-block loops use the same ranges).
+  // the same time (cut_work; the per-block loops cut by counts instead: block_ranges.hpp).
   // Any cut gives the same results: chunks are fixed, and so is the order of their sums.
   const int team = work > kParallelPairs ? std::max(1, omp_get_max_threads()) : 1;
   cut_work(w, cb, team);
@@ -205,13 +203,22 @@ void ContactStage::run(World& w) {
       w.chunk_cost[c] =
           w.chunk_cost[c] < 0.0 ? w.chunk_time[c] : 0.75 * w.chunk_cost[c] + 0.25 * w.chunk_time[c];
   }
-  // The pairs whose j lies beyond the chunk of their i: chunk by chunk, in pair order.
+  // The pairs whose j lies beyond the chunk of their i: chunk by chunk, in pair order. With
+  // several threads each reads every list but adds only into its own range of blocks (the one
+  // the force gather gives it next), so each block still takes its forces in that order.
   BlockForce* sums = w.pair_sums.data();
-  for (std::size_t c = 0; c < cb; ++c)
-    for (const ForeignForce& f : w.foreign[c].v) {
-      BlockForce& s = sums[f.j];
-      s.fx += f.fx, s.fy += f.fy, s.tq += f.tq;
-    }
+  const ForeignList* foreign = w.foreign.data();
+#pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
+  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                [&](std::size_t b, std::size_t e) {
+                  const std::size_t width = e - b;
+                  for (std::size_t c = 0; c < cb; ++c)
+                    for (const ForeignForce& f : foreign[c].v) {
+                      if (static_cast<std::size_t>(f.j) - b >= width) continue;  // not in [b, e)
+                      BlockForce& s = sums[f.j];
+                      s.fx += f.fx, s.fy += f.fy, s.tq += f.tq;
+                    }
+                });
   double diss = 0.0;
   int contacts = 0;
   for (std::ptrdiff_t c = 0; c < chunks; ++c)

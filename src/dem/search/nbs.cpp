@@ -7,6 +7,7 @@
 
 #include "grow.hpp"
 #include "parallel.hpp"
+#include "search/key_sort.hpp"
 #include "search/search_common.hpp"
 
 namespace dem {
@@ -15,61 +16,13 @@ std::size_t NbsSearch::memory_bytes() const {
   std::size_t bytes = keyed_.capacity() * 8 + tmp_.capacity() * 8 +
                       pts_.capacity() * sizeof(WalkBlock) + start_.capacity() * 4 +
                       cells_.capacity() * sizeof(Cell) + band_start_.capacity() * 8;
+  bytes += counts_.capacity() * 4 + cursors_.capacity() * 4;
   for (const auto& l : walk_lists_) bytes += l.capacity() * 8;
+  for (const auto& l : cell_lists_) bytes += l.capacity() * sizeof(Cell);
   return bytes;
 }
 
 namespace {
-// Stable LSD radix sort of 64-bit values on the bits [0, bits), 11 bits a pass: 2,048 buckets
-// keep the scatter's write positions in L1 (65,536 buckets miss on every write at 1e6 keys).
-constexpr int kRadixBits = 11;
-void radix_sort(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp, int bits) {
-  grow_to(tmp, v.size());
-  std::uint32_t count[1u << kRadixBits];
-  constexpr std::uint64_t mask = (1u << kRadixBits) - 1;
-  for (int shift = 0; shift < bits; shift += kRadixBits) {
-    std::fill(std::begin(count), std::end(count), 0u);
-    for (std::uint64_t k : v) ++count[(k >> shift) & mask];
-    std::uint32_t sum = 0;
-    for (std::uint32_t& c : count) {
-      const std::uint32_t n = c;
-      c = sum;
-      sum += n;
-    }
-    for (std::uint64_t k : v) tmp[count[(k >> shift) & mask]++] = k;
-    v.swap(tmp);
-  }
-}
-// Sorts pair keys (i << 32 | j) by (i, j): a counting sort on i, then each i's few partners by
-// insertion. O(pairs + blocks), and when the blocks are numbered in space (re-ordering, or a
-// generator's rows) the scatter writes nearly in order: a radix sort's 65536-bucket scatter
-// misses the cache on every write once the pairs outgrow it (millions of discs).
-// Reads keys[0, m) and writes them sorted into `sorted`; `start` is scratch kept from search
-// to search (no fresh pages to fault in).
-void sort_by_first_block(const std::uint64_t* keys, std::size_t m, std::size_t n_blocks,
-                         std::vector<std::uint32_t>& start, std::vector<std::uint64_t>& sorted) {
-  if (m < 4096) {
-    sorted.assign(keys, keys + m);
-    std::sort(sorted.begin(), sorted.end());
-    return;
-  }
-  grow_to(sorted, m);
-  grow_to(start, n_blocks + 1);
-  std::fill(start.begin(), start.end(), 0u);
-  for (std::size_t k = 0; k < m; ++k) ++start[key_hi(keys[k]) + 1];
-  for (std::size_t b = 0; b < n_blocks; ++b) start[b + 1] += start[b];
-  for (std::size_t k = 0; k < m; ++k) sorted[start[key_hi(keys[k])]++] = keys[k];
-  // start[b] is now the end of b's run (the start of b + 1's).
-  std::size_t begin = 0;
-  for (std::size_t b = 0; b < n_blocks; ++b) {
-    const std::size_t end = start[b];
-    for (std::size_t p = begin + 1; p < end; ++p)  // insertion sort: a block has few partners
-      for (std::size_t q = p; q > begin && sorted[q - 1] > sorted[q]; --q)
-        std::swap(sorted[q - 1], sorted[q]);
-    begin = end;
-  }
-}
-
 // A cell's place in the walk: (band, row, column within the band), from its row and column
 // (truncated to 32 bits, as the cell keys always were).
 constexpr int kBandBits = NbsSearch::kBandBits;
@@ -98,6 +51,9 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   out.clear();
   cells_.clear();
   if (in.n == 0) return;
+  // Above the parallel threshold every pass below runs on the threads; each gives the same
+  // result on any number of them (the walk's lists are sorted, the sorts are stable).
+  const int team = static_cast<std::ptrdiff_t>(in.n) > kParallelBlocks ? omp_get_max_threads() : 1;
   const CellFrame f = CellFrame::fit(in);
   // Cells are walked band by band (2^kBandBits columns wide), row by row within a band, so the
   // blocks a walk touches stay within a band's width whatever the domain's (nbs.hpp).
@@ -114,9 +70,12 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   grow_to(keyed_, in.n);
   if (packed) {
     const std::uint64_t in_band = (std::uint64_t{1} << bs) - 1;
-    for (std::size_t a = 0; a < in.n; ++a) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(in.n);
+#pragma omp parallel for num_threads(team) if (team > 1) schedule(static)
+    for (std::ptrdiff_t a = 0; a < n; ++a) {
       const std::uint64_t cy = f.row(in.y[a]), cx = f.col(in.x[a]);
-      keyed_[a] = (((((cx >> bs) << br | cy) << bs) | (cx & in_band)) << bb) | a;
+      keyed_[a] = (((((cx >> bs) << br | cy) << bs) | (cx & in_band)) << bb) |
+                  static_cast<std::uint64_t>(a);
     }
   }
   if (packed && in.n < 4096) {  // small: a comparison sort beats the radix passes
@@ -126,7 +85,8 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
         static_cast<std::uint64_t>(f.ncx - 1) >> bs << br | static_cast<std::uint64_t>(f.ncy - 1);
     radix_sort(keyed_, tmp_,
                bits_for((((top << bs) | ((std::uint64_t{1} << bs) - 1)) << bb) |
-                        ((std::uint64_t{1} << bb) - 1)));
+                        ((std::uint64_t{1} << bb) - 1)),
+               in.n >= kParallelRadix ? team : 1, counts_);
   } else {  // astronomically spread blocks: fall back to a comparison sort on (walk key, id)
     std::vector<std::uint32_t> idx(in.n);
     for (std::size_t a = 0; a < in.n; ++a) idx[a] = static_cast<std::uint32_t>(a);
@@ -143,28 +103,47 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   // The cells, and the blocks copied in walk order (the walk then reads them in sequence). A
   // packed key holds the cell: (band << br | row) << bs | column within the band.
   const std::uint64_t row_mask = (std::uint64_t{1} << br) - 1, cib_mask = (1u << bs) - 1;
-  for (std::size_t k = 0; k < in.n; ++k) {
-    const std::uint32_t a = static_cast<std::uint32_t>(keyed_[k] & block_mask);
-    pts_[k] = {in.x[a], in.y[a], in.r[a], a};
-    std::uint64_t ck;
-    if (packed) {
-      const std::uint64_t v = keyed_[k] >> bb;
-      ck = (v >> (br + bs)) << (32 + kBandBits) | ((v >> bs) & row_mask) << kBandBits |
-           (v & cib_mask);
-    } else {
-      ck = walk_key(f.row(in.y[a]), f.col(in.x[a]));
+  // Parts of the sorted blocks on the threads, each listing its cells; a cell that a part's
+  // boundary cuts is joined afterwards.
+  if (cell_lists_.size() < static_cast<std::size_t>(team)) cell_lists_.resize(team);
+  int parts = 1;
+#pragma omp parallel num_threads(team) if (team > 1)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    if (t == 0) parts = static_cast<int>(nt);
+    std::vector<Cell>& list = t == 0 ? cells_ : cell_lists_[t];
+    list.clear();
+    for (std::size_t k = in.n * t / nt; k < in.n * (t + 1) / nt; ++k) {
+      const std::uint32_t a = static_cast<std::uint32_t>(keyed_[k] & block_mask);
+      pts_[k] = {in.x[a], in.y[a], in.r[a], a};
+      std::uint64_t ck;
+      if (packed) {
+        const std::uint64_t v = keyed_[k] >> bb;
+        ck = (v >> (br + bs)) << (32 + kBandBits) | ((v >> bs) & row_mask) << kBandBits |
+             (v & cib_mask);
+      } else {
+        ck = walk_key(f.row(in.y[a]), f.col(in.x[a]));
+      }
+      if (list.empty() || list.back().key != ck)
+        list.push_back({ck, static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k + 1)});
+      else
+        list.back().end = static_cast<std::uint32_t>(k + 1);
     }
-    if (cells_.empty() || cells_.back().key != ck)
-      cells_.push_back({ck, static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k + 1)});
-    else
-      cells_.back().end = static_cast<std::uint32_t>(k + 1);
+  }
+  for (int t = 1; t < parts; ++t) {
+    const std::vector<Cell>& list = cell_lists_[t];
+    std::size_t c = 0;
+    if (!list.empty() && !cells_.empty() && cells_.back().key == list[0].key)
+      cells_.back().end = list[c++].end;
+    cells_.insert(cells_.end(), list.begin() + static_cast<std::ptrdiff_t>(c), list.end());
   }
 
   // Pairs are written without a branch (the test's outcome is close to random) into the
   // candidates' scratch, then sorted into block_pairs. Bands are walked independently, so above
   // the parallel threshold the threads take contiguous runs of bands (about the same number of
-  // blocks each), each writing its own list; the lists go one after the other into the scratch,
-  // and the sort by (i, j) below makes the result the same whatever the split.
+  // blocks each), each writing its own list (the first into the scratch); the sort by (i, j)
+  // below reads the lists where they are and makes the result the same whatever the split.
   const double margin = in.margin;
   const WalkBlock* P = pts_.data();
   auto by_key = [](const Cell& c, std::uint64_t k) { return c.key < k; };
@@ -251,34 +230,25 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
       band_start_.push_back(c);
   const std::size_t nbands = band_start_.size();
   band_start_.push_back(cells_.size());
-  const int team = static_cast<std::ptrdiff_t>(in.n) > kParallelBlocks && nbands > 1
-                       ? std::min<int>(omp_get_max_threads(), static_cast<int>(nbands))
-                       : 1;
-  std::vector<std::size_t> first_band(static_cast<std::size_t>(team) + 1, nbands);
+  const int walkers = std::min<int>(team, static_cast<int>(nbands));
+  std::vector<std::size_t> first_band(static_cast<std::size_t>(walkers) + 1, nbands);
   first_band[0] = 0;
-  for (int t = 1, b = 0; t < team; ++t) {  // the band whose first block is nearest t n / team
-    const std::size_t goal = in.n * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
+  for (int t = 1, b = 0; t < walkers; ++t) {  // the band whose first block is nearest t n / walkers
+    const std::size_t goal = in.n * static_cast<std::size_t>(t) / static_cast<std::size_t>(walkers);
     while (b + 1 < static_cast<int>(nbands) && cells_[band_start_[b + 1]].begin <= goal) ++b;
     first_band[t] = std::max<std::size_t>(first_band[t - 1], static_cast<std::size_t>(b));
   }
-  if (walk_lists_.size() < static_cast<std::size_t>(team)) walk_lists_.resize(team);
-  std::vector<std::size_t> found_in(static_cast<std::size_t>(team), 0);
-#pragma omp parallel num_threads(team) if (team > 1)
-  for (int t = omp_get_thread_num(); t < team; t += omp_get_num_threads()) {
+  if (walk_lists_.size() < static_cast<std::size_t>(walkers)) walk_lists_.resize(walkers);
+  std::vector<KeySpan> found(static_cast<std::size_t>(walkers));
+#pragma omp parallel num_threads(walkers) if (walkers > 1)
+  for (int t = omp_get_thread_num(); t < walkers; t += omp_get_num_threads()) {
     const std::size_t b0 = first_band[t], b1 = first_band[t + 1];
     if (b0 >= b1) continue;
     std::vector<std::uint64_t>& list = t == 0 ? out.scratch : walk_lists_[t];
-    found_in[t] = walk(band_start_[b0], band_start_[b1], b0 > 0 ? band_start_[b0 - 1] : 0, list);
+    const std::size_t m =
+        walk(band_start_[b0], band_start_[b1], b0 > 0 ? band_start_[b0 - 1] : 0, list);
+    found[t] = {list.data(), m};
   }
-  std::vector<std::uint64_t>& found = out.scratch;
-  std::size_t m = found_in[0];
-  for (int t = 1; t < team; ++t) {
-    if (found.size() < m + found_in[t]) found.resize(m + found_in[t]);
-    std::copy_n(walk_lists_[t].begin(), found_in[t],
-                found.begin() + static_cast<std::ptrdiff_t>(m));
-    m += found_in[t];
-  }
-
   if (in.walls && !in.walls->pieces.empty()) {
     // Each piece against the occupied cells of its bounding rectangle (grown by the reach of the
     // largest block), band by band and row by row: a binary search finds the first occupied cell
@@ -312,7 +282,7 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
       }
     }
   }
-  sort_by_first_block(found.data(), m, in.n, start_, out.block_pairs);
+  sort_by_first_block(found, in.n, team, start_, cursors_, out.block_pairs);
   std::sort(out.wall_pairs.begin(), out.wall_pairs.end());
 }
 

@@ -32,9 +32,11 @@ class NbsSearch final : public Search {
     std::uint64_t key;         // walk order: band, row, column within the band (nbs.cpp)
     std::uint32_t begin, end;  // range in pts_
   };
-  std::vector<std::uint64_t> keyed_;  // (cell key, block) sort buffer, stored as key*|block
-  std::vector<std::uint64_t> tmp_;    // radix sort scratch
-  std::vector<std::uint32_t> start_;  // pair sort's counts
+  std::vector<std::uint64_t> keyed_;    // (cell key, block) sort buffer, stored as key*|block
+  std::vector<std::uint64_t> tmp_;      // radix sort scratch
+  std::vector<std::uint32_t> counts_;   // radix sort's counts (2,048 per thread)
+  std::vector<std::uint32_t> start_;    // pair sort's first pair of each block
+  std::vector<std::uint32_t> cursors_;  // pair sort's places, block by block
   std::vector<Cell> cells_;
   struct WalkBlock {
     double x, y, r;
@@ -43,6 +45,7 @@ class NbsSearch final : public Search {
   std::vector<WalkBlock> pts_;  // the blocks in walk order, copied (the walk reads them in turn)
   std::vector<std::size_t> band_start_;                 // each band's first cell (+ the end)
   std::vector<std::vector<std::uint64_t>> walk_lists_;  // threads 1.. write their pairs here
+  std::vector<std::vector<Cell>> cell_lists_;           // threads 1.. list their cells here
 };
 
 }  // namespace dem

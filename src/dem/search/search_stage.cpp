@@ -1,15 +1,24 @@
 #include "search/search_stage.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 
 #include "contact/rolling.hpp"
 #include "geometry/closest_point.hpp"
 #include "model/piece_distance.hpp"
+#include "parallel.hpp"
 #include "world.hpp"
 
 namespace dem {
+
+namespace {
+void add_disc_and_wall_stiffness(World& w, const std::vector<std::uint64_t>& pairs);
+double critical_dt_from_sums(World& w);
+}  // namespace
 
 void run_search(World& w) {
   const BlockArrays& B = w.s.blocks;
@@ -25,11 +34,46 @@ void run_search(World& w) {
            wp.end());
   // Pairs that involve a polygon go to their own lists (a disc-only scene skips this).
   if (w.polygons) split_candidates(w.candidates, B.kind, w.poly_candidates);
-  w.s.energy.dissipated += merge_block_pairs(w.s.pairs, w.spare_pairs, w.candidates.block_pairs,
-                                             B.inv_mass, B.material, w.table);
-  w.s.energy.dissipated += merge_wall_contacts(w.s.wall_contacts, w.candidates.wall_pairs, w.walls,
-                                               B.inv_mass, B.material, w.table);
-  w.incidence.build(w.s.wall_contacts, B.size());
+  // Two independent tasks, side by side on two threads: the merge of the disc pairs (and the
+  // positions kept for the search trigger), and the merge of the wall contacts with the
+  // stiffness sums of the critical time step (which read the pairs from the candidates, the
+  // list the merge writes out). Each task runs in its own fixed order, so the results are the
+  // same on one thread or two.
+  double dropped_pairs = 0.0, dropped_walls = 0.0;
+  std::exception_ptr error[2];
+  auto pairs_task = [&] {
+    try {
+      dropped_pairs = merge_block_pairs(w.s.pairs, w.spare_pairs, w.candidates.block_pairs,
+                                        B.inv_mass, B.material, w.table);
+      w.search_x.assign(B.x.begin(), B.x.end());
+      w.search_y.assign(B.y.begin(), B.y.end());
+    } catch (...) {
+      error[0] = std::current_exception();
+    }
+  };
+  auto walls_task = [&] {
+    try {
+      dropped_walls = merge_wall_contacts(w.s.wall_contacts, w.candidates.wall_pairs, w.walls,
+                                          B.inv_mass, B.material, w.table);
+      w.incidence.build(w.s.wall_contacts, B.size());
+      add_disc_and_wall_stiffness(w, w.candidates.block_pairs);
+    } catch (...) {
+      error[1] = std::current_exception();
+    }
+  };
+  const bool side_by_side =
+      omp_get_max_threads() > 1 && static_cast<std::ptrdiff_t>(B.size()) > kParallelBlocks;
+#pragma omp parallel sections num_threads(2) if (side_by_side)
+  {
+#pragma omp section
+    pairs_task();
+#pragma omp section
+    walls_task();
+  }
+  for (const std::exception_ptr& e : error)
+    if (e) std::rethrow_exception(e);
+  w.s.energy.dissipated += dropped_pairs;
+  w.s.energy.dissipated += dropped_walls;
   if (w.polygons) {
     w.s.energy.dissipated +=
         merge_poly_pairs(w.s.poly_pairs, w.poly_candidates.block_pairs, B, w.s.shapes, w.table);
@@ -38,11 +82,9 @@ void run_search(World& w) {
     w.poly_incidence.build(w.s.poly_pairs, w.s.poly_walls, B.size());
   }
   w.travel = 0.0, w.moved = 0.0;
-  w.search_x.assign(B.x.begin(), B.x.end());
-  w.search_y.assign(B.y.begin(), B.y.end());
   w.need_search = false;
   ++w.searches;
-  w.current_critical_dt = contact_critical_dt(w);
+  w.current_critical_dt = critical_dt_from_sums(w);
 }
 
 void SearchStage::run(World& w) {
@@ -101,17 +143,18 @@ void add_polygon_stiffness(const World& w, std::vector<double>& s) {
     k = e;
   }
 }
-}  // namespace
 
-double contact_critical_dt(World& w) {
+// The per-block stiffness sums of the disc pairs (`pairs`: their keys, the order of w.s.pairs)
+// and of the wall contacts, into w.stiffness_sum.
+void add_disc_and_wall_stiffness(World& w, const std::vector<std::uint64_t>& pairs) {
   // omega_max^2 <= max_i sum_{contacts c of i} k_c |g_c|^2 (Cauchy-Schwarz on the scaled
   // stiffness matrix); |g|^2 = 1/m_i + 1/m_j (normal) and 1/m_i + R_i^2/I_i + ... (tangential).
   const BlockArrays& B = w.s.blocks;
   std::vector<double>& s = w.stiffness_sum;
   s.assign(B.size(), 0.0);
   auto rot = [&](int b) { return B.radius[b] * B.radius[b] * B.inv_inertia[b]; };
-  for (std::size_t p = 0; p < w.s.pairs.size(); ++p) {
-    const int i = w.s.pairs.i[p], j = w.s.pairs.j[p];
+  for (std::uint64_t key : pairs) {
+    const int i = static_cast<int>(key_hi(key)), j = static_cast<int>(key_lo(key));
     const double dx = B.x[j] - B.x[i], dy = B.y[j] - B.y[i], rs = B.radius[i] + B.radius[j];
     if (dx * dx + dy * dy >= rs * rs) continue;
     const PairParams& pp = w.table(B.material[i], B.material[j]);
@@ -131,6 +174,11 @@ double contact_critical_dt(World& w) {
     s[b] += pp.kn * B.inv_mass[b] + (w.friction ? pp.kt * (B.inv_mass[b] + rot(b)) : 0.0);
     if (w.rolling) s[b] += rolling_stiffness(pp, B.radius[b]) * B.inv_inertia[b];
   }
+}
+
+// The critical time step from the sums (the polygons' added here, after the merges).
+double critical_dt_from_sums(World& w) {
+  std::vector<double>& s = w.stiffness_sum;
   if (w.polygons) add_polygon_stiffness(w, s);
   double w2 = 0.0;
   for (double v : s) w2 = std::max(w2, v);
@@ -141,5 +189,6 @@ double contact_critical_dt(World& w) {
     zeta += w.scene.settings.damping_value / (2.0 * omega);
   return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
+}  // namespace
 
 }  // namespace dem

@@ -1,5 +1,7 @@
 // SearchStage: re-runs the contact search when the margin is used up (or the scene changed),
 // merges the candidates into the persistent contact lists and rebuilds the incidence lists.
+// Above the parallel threshold the disc pairs' merge and the wall contacts' merge with the
+// critical time step's sums run side by side on two threads (search_stage.cpp).
 #pragma once
 #include "stage.hpp"
 
@@ -12,7 +14,7 @@ class SearchStage final : public Stage {
   void run(World& w) override;
 };
 
-void run_search(World& w);             // unconditionally
-double contact_critical_dt(World& w);  // s, from the active contacts (inf if none)
+// Unconditionally; also sets w.current_critical_dt (s, from the contacts; inf if none).
+void run_search(World& w);
 
 }  // namespace dem
