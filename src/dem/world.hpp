@@ -80,7 +80,8 @@ struct World {
   // cut.
   std::vector<std::size_t> block_cut;
   std::vector<std::size_t> chunk_cut,
-      wall_cut;  // each thread's block / wall chunks (contact stage)
+      wall_cut;                              // each thread's block / wall chunks (contact stage)
+  std::vector<std::size_t> chunk_block_cut;  // chunk_cut in blocks (the contact stage's copy)
   // Seconds each block chunk's contacts took (smoothed over steps; the chunks' times this step
   // and the cut's prefix sums: scratch), for the contact stage's cut with several threads.
   std::vector<double> chunk_cost, chunk_time, cut_prefix;
