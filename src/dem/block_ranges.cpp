@@ -12,7 +12,9 @@ BlockRanges block_ranges(World& w) {
   const std::size_t n = w.s.blocks.size();
   const int t = static_cast<std::ptrdiff_t>(n) > kParallelBlocks ? omp_get_max_threads() : 1;
   std::vector<std::size_t>& cut = w.block_cut;
-  if (cut.size() != static_cast<std::size_t>(t) + 1 || cut.back() != n) {
+  const bool fits =
+      cut.size() == static_cast<std::size_t>(t) + 1 && cut.front() == 0 && cut.back() == n;
+  if (!fits) {
     cut.resize(static_cast<std::size_t>(t) + 1);
     for (int q = 0; q <= t; ++q)
       cut[q] = n * static_cast<std::size_t>(q) / static_cast<std::size_t>(t);

@@ -1,13 +1,10 @@
 // Which blocks each thread works on in the per-block loops (drift, force gather, kick).
 // Rationale: on this kind of machine a cache line written by one core and read by the other
 // costs 1.3-2 times a line the reader wrote itself, and the step passes the same blocks through
-// several loops. So every loop gives a thread the same blocks: one contiguous range each, of
-// equal counts (these loops cost the same per block). The contact stage cuts its own ranges by
-// time, at its fixed chunks' edges (contact_stage.cpp: cut_work); at 40,000 discs such an edge
-// can sit at 56 % of the blocks, which capped these loops at 1.78x on two threads, so they do
-// not follow it: only the blocks between the two cuts change cores (the contact stage's packed
-// copy and its sums stay on its own cut). Each loop is element by element, so which thread runs
-// a block changes no result; the ranges only decide where the data lives.
+// several loops. So every loop gives a thread the same blocks: the contiguous ranges whose disc
+// pairs and wall contacts that thread computes in the contact stage, cut there so the threads
+// take about the same time (contact_stage.cpp: cut_work). Each loop is element by element, so which
+// thread runs a block changes no result; the ranges only decide where the data lives.
 #pragma once
 #include <cstddef>
 #include <vector>
@@ -21,8 +18,8 @@ struct BlockRanges {
   int count = 1;                    // ranges (threads); 1 below the parallel threshold
 };
 
-// The ranges for a loop over all blocks: an even cut for the current block count and thread
-// count (kept in w.block_cut).
+// The ranges for a loop over all blocks: the contact stage's cut when it fits the current
+// block count and thread count, an even cut otherwise (written into w.block_cut).
 BlockRanges block_ranges(World& w);
 
 // Inside `#pragma omp parallel num_threads(r.count) if (r.count > 1)`: calls f(begin, end) for

@@ -76,12 +76,11 @@ struct World {
   double step_dissipated = 0.0;  // J, this step (adaptive damping reads it)
   int step_contacts = 0;
   std::vector<HotBlock> hot;  // packed copy of what the pair loop reads (contact stage)
-  // Each thread's blocks in the per-block loops (block_ranges.hpp): count + 1 indices, an even
-  // cut.
+  // Each thread's blocks in the per-block loops (block_ranges.hpp): count + 1 indices, set by
+  // the contact stage.
   std::vector<std::size_t> block_cut;
   std::vector<std::size_t> chunk_cut,
-      wall_cut;                              // each thread's block / wall chunks (contact stage)
-  std::vector<std::size_t> chunk_block_cut;  // chunk_cut in blocks (the contact stage's copy)
+      wall_cut;  // each thread's block / wall chunks (contact stage)
   // Seconds each block chunk's contacts took (smoothed over steps; the chunks' times this step
   // and the cut's prefix sums: scratch), for the contact stage's cut with several threads.
   std::vector<double> chunk_cost, chunk_time, cut_prefix;

@@ -51,12 +51,12 @@ void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {
 
 namespace {
 // The contact stage's cut: w.chunk_cut (team + 1 block chunk indices) so each range of chunks
-// takes about the same time, the same cut in blocks (w.chunk_block_cut), and w.wall_cut (team + 1
-// wall chunk indices), each wall chunk going to the range that holds its first contact's block
-// (wall contacts are sorted by block: Incidence::wall_offset). A chunk's time is what its pairs and
-// wall chunks took over the last steps (w.chunk_cost, smoothed): pairs differ in cost (far apart,
-// touching, in the step's window), so equal counts are not equal work; before any timing, the
-// counts of disc pairs plus wall contacts.
+// takes about the same time, the same cut in blocks into w.block_cut (block_ranges.hpp), and
+// w.wall_cut (team + 1 wall chunk indices), each wall chunk going to the range that holds its
+// first contact's block (wall contacts are sorted by block: Incidence::wall_offset). A chunk's
+// time is what its pairs and wall chunks took over the last steps (w.chunk_cost, smoothed):
+// pairs differ in cost (far apart, touching, in the step's window), so equal counts are not
+// equal work; before any timing, the counts of disc pairs plus wall contacts.
 void cut_work(World& w, std::size_t cb, int team) {
   const std::size_t n = w.s.blocks.size(), nw = w.s.wall_contacts.size();
   const std::size_t t = static_cast<std::size_t>(team);
@@ -73,9 +73,9 @@ void cut_work(World& w, std::size_t cb, int team) {
     pre[c + 1] = pre[c] + (timed ? w.chunk_cost[c] : count);
   }
   w.chunk_cut.assign(t + 1, cb);
-  w.chunk_block_cut.assign(t + 1, n);
+  w.block_cut.assign(t + 1, n);
   w.wall_cut.assign(t + 1, (nw + kChunk - 1) / kChunk);
-  w.chunk_cut[0] = w.chunk_block_cut[0] = w.wall_cut[0] = 0;
+  w.chunk_cut[0] = w.block_cut[0] = w.wall_cut[0] = 0;
   const double total = pre[cb];
   std::size_t c = 0;
   for (std::size_t q = 1; q < t; ++q) {
@@ -83,9 +83,8 @@ void cut_work(World& w, std::size_t cb, int team) {
     while (c < cb && pre[c + 1] <= goal) ++c;
     if (c < cb && goal - pre[c] > pre[c + 1] - goal) ++c;  // the nearer chunk edge
     w.chunk_cut[q] = c;
-    w.chunk_block_cut[q] = std::min(n, c * kBlockChunk);
-    const std::size_t first =
-        walls_known ? static_cast<std::size_t>(woff[w.chunk_block_cut[q]]) : nw;
+    w.block_cut[q] = std::min(n, c * kBlockChunk);
+    const std::size_t first = walls_known ? static_cast<std::size_t>(woff[w.block_cut[q]]) : nw;
     w.wall_cut[q] = (first + kChunk - 1) / kChunk;
   }
 }
@@ -147,14 +146,11 @@ void ContactStage::run(World& w) {
   if (poly_pairs_) update_poly_world(w);
   // Which thread takes which chunks: each a contiguous range of block chunks with their disc
   // pairs and the wall chunks that start among its blocks, cut so that every range takes about
-  // the same time (cut_work; the per-block loops cut by counts instead: block_ranges.hpp).
+  // the same time (cut_work; block_ranges.hpp: the per-block loops use the same ranges).
   // Any cut gives the same results: chunks are fixed, and so is the order of their sums.
   const int team = work > kParallelPairs ? std::max(1, omp_get_max_threads()) : 1;
   cut_work(w, cb, team);
-  // The packed copy and the foreign forces on the same blocks as the chunks: the pair loop's
-  // random reads of the copy and its writes to the sums then stay in the thread's own cache (the
-  // per-block loops' even cut differs from it by less than a chunk: block_ranges.hpp).
-  const BlockRanges ranges{w.chunk_block_cut.data(), team};
+  const BlockRanges ranges = block_ranges(w);
   {
     w.hot.resize(n);
     HotBlock* hot = w.hot.data();
