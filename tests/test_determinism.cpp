@@ -37,8 +37,13 @@ std::uint64_t hash_after(Scene s, int threads, int steps) {
 struct Tallies {
   std::uint64_t hash = 0, searches = 0;
   double dissipated = 0.0, critical_dt = 0.0;
-  bool operator==(const Tallies&) const = default;
 };
+void check_same(const Tallies& a, const Tallies& b) {
+  CHECK(a.hash == b.hash);
+  CHECK(a.searches == b.searches);
+  CHECK(a.dissipated == b.dissipated);  // bitwise: exact comparison on purpose
+  CHECK(a.critical_dt == b.critical_dt);
+}
 Tallies tallies_after(Scene s, int threads, int steps) {
   SimulationOptions o;
   o.threads = threads;
@@ -114,12 +119,10 @@ TEST_CASE("bit-identical with 1 and 2 threads where the loops really run in para
     const Tallies one = tallies_after(s, 1, 150);
     REQUIRE(one.searches > 1);  // searches after the first, merging into lists with history
     REQUIRE(one.dissipated > 0.0);
-    const Tallies two = tallies_after(s, 2, 150);
-    CHECK(two.hash == one.hash);
-    CHECK(two == one);
+    check_same(tallies_after(s, 2, 150), one);
     // Three parts (more threads than this machine's cores): the contact stage's cut and the
     // per-block loops' ranges (block_ranges.hpp) with an odd count.
-    CHECK(tallies_after(s, 3, 150) == one);
+    check_same(tallies_after(s, 3, 150), one);
   }
   omp_set_num_threads(1);
 }

@@ -17,7 +17,10 @@ std::vector<std::uint64_t> random_keys(unsigned seed, std::size_t n, int bits) {
   std::mt19937_64 rng(seed);
   std::vector<std::uint64_t> v(n);
   // Few distinct high parts (many keys per bucket in the upper passes) and random low bits.
-  for (std::uint64_t& k : v) k = (rng() % 977) << (bits - 10) ^ (rng() >> (64 - (bits - 10)));
+  for (std::uint64_t& k : v) {
+    const std::uint64_t high = rng() % 977, low = rng() >> (64 - (bits - 10));
+    k = high << (bits - 10) | low;
+  }
   return v;
 }
 
@@ -26,7 +29,7 @@ std::vector<std::uint64_t> random_pairs(unsigned seed, std::size_t n_blocks, std
   std::mt19937_64 rng(seed);
   std::vector<std::uint64_t> v;
   for (std::size_t i = 0; i + 1 < n_blocks; ++i)
-    for (std::size_t q = 0; q < rng() % (2 * per + 1); ++q) {
+    for (std::size_t q = 0, count = rng() % (2 * per + 1); q < count; ++q) {
       const std::size_t j = i + 1 + rng() % std::min<std::size_t>(n_blocks - i - 1, 400);
       v.push_back(pair_key(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)));
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "grow.hpp"
+#include "parallel.hpp"
 #include "search/search.hpp"
 
 namespace dem {
@@ -12,23 +13,13 @@ namespace dem {
 namespace {
 constexpr std::size_t kBuckets = std::size_t{1} << kRadixBits;
 
-// This thread's share [lo, hi) of n items, and the thread's number and the team's size.
-struct Share {
-  std::size_t t, nt, lo, hi;
-};
-Share my_share(std::size_t n) {
-  const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-  const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
-  return {t, nt, n * t / nt, n * (t + 1) / nt};
-}
-
 // a[p], a[q] in order, without a branch (the comparison's outcome is a coin toss).
 inline void order(std::uint64_t* a, std::size_t p, std::size_t q) {
   const std::uint64_t x = a[p], y = a[q];
   const bool swap = y < x;
   a[p] = swap ? y : x, a[q] = swap ? x : y;
 }
-// Sorts a block's partners: most blocks have 1-3 (sorting networks), a few more (insertion).
+// Sorts a block's partners: 2-4 (most blocks) by sorting networks, more by insertion.
 inline void sort_few(std::uint64_t* a, std::size_t len) {
   switch (len) {
     case 0:
@@ -64,7 +55,7 @@ void radix_sort(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp, 
   std::uint32_t* const all = counts.data();
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    const auto [t, nt, lo, hi] = my_share(n);
+    const auto [t, nt, lo, hi] = thread_share(n);
     std::uint32_t* my = all + t * kBuckets;
     std::uint32_t pos[kBuckets];
     std::uint64_t* src = v0;
@@ -114,7 +105,7 @@ void sort_by_first_block(const std::vector<KeySpan>& parts, std::size_t n_blocks
   // ends) and each sorts the pairs it wrote itself.
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    const auto [t, nt, b0, b1] = my_share(n);
+    const auto [t, nt, b0, b1] = thread_share(n);
     const std::size_t width = b1 - b0;
     std::fill(first + b0, first + b1, 0u);
     for (const KeySpan& s : parts)

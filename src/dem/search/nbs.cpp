@@ -109,12 +109,11 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   int parts = 1;
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    const auto [t, nt, lo, hi] = thread_share(in.n);
     if (t == 0) parts = static_cast<int>(nt);
     std::vector<Cell>& list = t == 0 ? cells_ : cell_lists_[t];
     list.clear();
-    for (std::size_t k = in.n * t / nt; k < in.n * (t + 1) / nt; ++k) {
+    for (std::size_t k = lo; k < hi; ++k) {
       const std::uint32_t a = static_cast<std::uint32_t>(keyed_[k] & block_mask);
       pts_[k] = {in.x[a], in.y[a], in.r[a], a};
       std::uint64_t ck;
@@ -239,7 +238,7 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
     first_band[t] = std::max<std::size_t>(first_band[t - 1], static_cast<std::size_t>(b));
   }
   if (walk_lists_.size() < static_cast<std::size_t>(walkers)) walk_lists_.resize(walkers);
-  std::vector<KeySpan> found(static_cast<std::size_t>(walkers));
+  std::vector<KeySpan> walked(static_cast<std::size_t>(walkers));
 #pragma omp parallel num_threads(walkers) if (walkers > 1)
   for (int t = omp_get_thread_num(); t < walkers; t += omp_get_num_threads()) {
     const std::size_t b0 = first_band[t], b1 = first_band[t + 1];
@@ -247,7 +246,7 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
     std::vector<std::uint64_t>& list = t == 0 ? out.scratch : walk_lists_[t];
     const std::size_t m =
         walk(band_start_[b0], band_start_[b1], b0 > 0 ? band_start_[b0 - 1] : 0, list);
-    found[t] = {list.data(), m};
+    walked[t] = {list.data(), m};
   }
   if (in.walls && !in.walls->pieces.empty()) {
     // Each piece against the occupied cells of its bounding rectangle (grown by the reach of the
@@ -282,7 +281,7 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
       }
     }
   }
-  sort_by_first_block(found, in.n, team, start_, cursors_, out.block_pairs);
+  sort_by_first_block(walked, in.n, team, start_, cursors_, out.block_pairs);
   std::sort(out.wall_pairs.begin(), out.wall_pairs.end());
 }
 

@@ -40,35 +40,34 @@ void run_search(World& w) {
   // list the merge writes out). Each task runs in its own fixed order, so the results are the
   // same on one thread or two.
   double dropped_pairs = 0.0, dropped_walls = 0.0;
-  std::exception_ptr error[2];
-  auto pairs_task = [&] {
+  std::exception_ptr error[2];  // an exception may not leave a section: carried out, rethrown
+  auto task = [&](int k, auto&& work) {
     try {
-      dropped_pairs = merge_block_pairs(w.s.pairs, w.spare_pairs, w.candidates.block_pairs,
-                                        B.inv_mass, B.material, w.table);
-      w.search_x.assign(B.x.begin(), B.x.end());
-      w.search_y.assign(B.y.begin(), B.y.end());
+      work();
     } catch (...) {
-      error[0] = std::current_exception();
+      error[k] = std::current_exception();
     }
   };
+  auto pairs_task = [&] {
+    dropped_pairs = merge_block_pairs(w.s.pairs, w.spare_pairs, w.candidates.block_pairs,
+                                      B.inv_mass, B.material, w.table);
+    w.search_x.assign(B.x.begin(), B.x.end());
+    w.search_y.assign(B.y.begin(), B.y.end());
+  };
   auto walls_task = [&] {
-    try {
-      dropped_walls = merge_wall_contacts(w.s.wall_contacts, w.candidates.wall_pairs, w.walls,
-                                          B.inv_mass, B.material, w.table);
-      w.incidence.build(w.s.wall_contacts, B.size());
-      add_disc_and_wall_stiffness(w, w.candidates.block_pairs);
-    } catch (...) {
-      error[1] = std::current_exception();
-    }
+    dropped_walls = merge_wall_contacts(w.s.wall_contacts, w.candidates.wall_pairs, w.walls,
+                                        B.inv_mass, B.material, w.table);
+    w.incidence.build(w.s.wall_contacts, B.size());
+    add_disc_and_wall_stiffness(w, w.candidates.block_pairs);
   };
   const bool side_by_side =
       omp_get_max_threads() > 1 && static_cast<std::ptrdiff_t>(B.size()) > kParallelBlocks;
 #pragma omp parallel sections num_threads(2) if (side_by_side)
   {
 #pragma omp section
-    pairs_task();
+    task(0, pairs_task);
 #pragma omp section
-    walls_task();
+    task(1, walls_task);
   }
   for (const std::exception_ptr& e : error)
     if (e) std::rethrow_exception(e);
