@@ -35,6 +35,7 @@ sand_test(test_incline unit)
 sand_test(test_nbs unit)
 sand_test(test_key_sort unit)
 sand_test(test_pair_kernel unit)
+sand_test(test_block_loops unit)
 sand_test(test_energy unit)
 sand_test(test_determinism unit)
 # Two OpenMP threads on a machine that is running other tests: sleep at barriers, not spin.

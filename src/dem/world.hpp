@@ -76,6 +76,9 @@ struct World {
   double step_dissipated = 0.0;  // J, this step (adaptive damping reads it)
   int step_contacts = 0;
   std::vector<HotBlock> hot;  // packed copy of what the pair loop reads (contact stage)
+  // The step whose drift wrote `hot` as it moved the blocks (leapfrog.cpp); the contact stage
+  // copies the blocks itself unless it is this step, and then marks it used (~0: none).
+  std::uint64_t hot_step = ~std::uint64_t{0};
   // Each thread's blocks in the per-block loops (block_ranges.hpp): count + 1 indices, set by
   // the contact stage.
   std::vector<std::size_t> block_cut;

@@ -11,7 +11,6 @@
 #include "contact/disc_wall.hpp"
 #include "contact/effect_kernels.hpp"
 #include "contact/poly_kernels.hpp"
-#include "integrate/leapfrog.hpp"
 #include "parallel.hpp"
 
 namespace dem {
@@ -151,7 +150,7 @@ void ContactStage::run(World& w) {
   const int team = work > kParallelPairs ? std::max(1, omp_get_max_threads()) : 1;
   cut_work(w, cb, team);
   const BlockRanges ranges = block_ranges(w);
-  {
+  if (w.hot_step != w.s.steps || w.hot.size() != n) {  // the drift did not write it this step
     w.hot.resize(n);
     HotBlock* hot = w.hot.data();
 #pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
@@ -161,6 +160,7 @@ void ContactStage::run(World& w) {
                       hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
                   });
   }
+  w.hot_step = ~std::uint64_t{0};  // used: a later run in this step copies afresh
   w.chunk_diss.assign(chunks, 0.0);
   w.chunk_contacts.assign(chunks, 0);
   auto* self = this;
@@ -228,88 +228,6 @@ void ContactStage::run(World& w) {
   w.s.energy.dissipated += diss;
   w.step_dissipated = diss;
   w.step_contacts = contacts;
-}
-
-ForceStage::ForceStage(const World& w, bool kick) {
-  gravity_ = w.scene.settings.gravity.x != 0.0 || w.scene.settings.gravity.y != 0.0;
-  polygons_ = w.polygons;
-  kick_ = kick;
-  name_ = gravity_ ? "forces + gravity" : "forces";
-  if (kick_) name_ += " + kick";
-}
-
-namespace {
-template <bool kGravity, bool kPolygons, bool kKick>
-void gather(World& w) {
-  BlockArrays& B = w.s.blocks;
-  const WallContacts& C = w.s.wall_contacts;
-  const Incidence& I = w.incidence;
-  const double gx = w.scene.settings.gravity.x, gy = w.scene.settings.gravity.y;
-  const std::int32_t* woff = I.wall_offset.data();
-  const std::uint8_t* ca = C.active.data();
-  const BlockForce* sums = w.pair_sums.data();
-  const double *cfx = C.fx.data(), *cfy = C.fy.data(), *ctq = C.tq.data();
-  double *fx = B.fx.data(), *fy = B.fy.data(), *tq = B.torque.data();
-  const double* mass = B.mass.data();
-  [[maybe_unused]] const double h = 0.5 * w.dt;  // the kick's half step
-  [[maybe_unused]] const double *im = B.inv_mass.data(), *ii = B.inv_inertia.data();
-  [[maybe_unused]] double *vx = B.vx.data(), *vy = B.vy.data(), *om = B.spin.data();
-  [[maybe_unused]] int bad = 0;
-  const BlockRanges ranges = block_ranges(w);
-#pragma omp parallel num_threads(ranges.count) reduction(| : bad) if (ranges.count > 1)
-  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
-                [&](std::size_t first, std::size_t last) {
-                  for (std::size_t k = first; k < last; ++k) {
-                    double sx = sums[k].fx, sy = sums[k].fy,
-                           st = sums[k].tq;  // the disc pairs' sums
-                    for (std::int32_t q = woff[k]; q < woff[k + 1]; ++q) {
-                      if (!ca[q]) continue;
-                      sx += cfx[q], sy += cfy[q], st += ctq[q];
-                    }
-                    if constexpr (kPolygons) {
-                      const PolyIncidence& J = w.poly_incidence;
-                      const PairForce* qf = w.s.poly_pairs.force.data();
-                      for (std::int32_t q = J.offset[k]; q < J.offset[k + 1]; ++q) {
-                        const std::int32_t e = J.entry[q];
-                        const PairForce& f = qf[e >> 1];
-                        const double sign = (e & 1) ? 1.0 : -1.0;
-                        sx += sign * f.fx, sy += sign * f.fy, st += (&f.ti)[e & 1];
-                      }
-                      const PolyWallContacts& W = w.s.poly_walls;
-                      for (std::int32_t q = J.wall_offset[k]; q < J.wall_offset[k + 1]; ++q) {
-                        if (!W.active[q]) continue;
-                        sx += W.fx[q], sy += W.fy[q], st += W.tq[q];
-                      }
-                    }
-                    if constexpr (kGravity) sx += mass[k] * gx, sy += mass[k] * gy;
-                    fx[k] = sx, fy[k] = sy, tq[k] = st;
-                    if constexpr (kKick)  // the kick stage's arithmetic (leapfrog.hpp)
-                      bad |= !half_kick(vx[k], vy[k], om[k], sx, sy, st, im[k], ii[k], h);
-                  }
-                });
-  if (bad) throw_if_not_finite(w);
-}
-}  // namespace
-
-namespace {
-template <bool kKick>
-void pick_gather(World& w, bool gravity, bool polygons) {
-  if (polygons)
-    gravity ? gather<true, true, kKick>(w) : gather<false, true, kKick>(w);
-  else
-    gravity ? gather<true, false, kKick>(w) : gather<false, false, kKick>(w);
-}
-}  // namespace
-
-void ForceStage::run(World& w) {
-  if (kick_)
-    pick_gather<true>(w, gravity_, polygons_);
-  else
-    pick_gather<false>(w, gravity_, polygons_);
-}
-
-void ForceStage::prime(World& w) {
-  pick_gather<false>(w, gravity_, polygons_);
 }
 
 }  // namespace dem

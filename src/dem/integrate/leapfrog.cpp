@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "block_ranges.hpp"
+#include "integrate/drift_blocks.hpp"
 #include "parallel.hpp"
 #include "unstable.hpp"
 #include "world.hpp"
@@ -29,31 +30,29 @@ void DriftStage::run(World& w) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(B.size());
   double* x = B.x.data();
   double* y = B.y.data();
-  double* vx = B.vx.data();
-  double* vy = B.vy.data();
-  double* an = B.angle.data();
-  double* om = B.spin.data();
-  const double *fx = B.fx.data(), *fy = B.fy.data(), *tq = B.torque.data();
-  const double *im = B.inv_mass.data(), *ii = B.inv_inertia.data();
+  w.hot.resize(B.size());
+  const DriftArrays arrays{x,
+                           y,
+                           B.vx.data(),
+                           B.vy.data(),
+                           B.angle.data(),
+                           B.spin.data(),
+                           B.fx.data(),
+                           B.fy.data(),
+                           B.torque.data(),
+                           B.inv_mass.data(),
+                           B.inv_inertia.data(),
+                           B.radius.data(),
+                           w.hot.data()};
   double vmax2 = 0.0;
   // The positions' sum: NaN or infinite when any position is (one add a block; a finite sum is
   // all the check needs, whatever its rounding, so the threads may add in any order).
   double sum = 0.0;
   const BlockRanges ranges = block_ranges(w);
 #pragma omp parallel num_threads(ranges.count) reduction(max : vmax2) reduction(+ : sum) if (ranges.count > 1)
-  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
-                [&](std::size_t b, std::size_t e) {
-                  for (std::size_t k = b; k < e; ++k) {
-                    const double ux = vx[k] + fx[k] * im[k] * h, uy = vy[k] + fy[k] * im[k] * h;
-                    const double wk = om[k] + tq[k] * ii[k] * h;
-                    vx[k] = ux, vy[k] = uy, om[k] = wk;
-                    const double xk = x[k] + ux * dt, yk = y[k] + uy * dt;
-                    x[k] = xk, y[k] = yk, an[k] += wk * dt;
-                    const double v2 = ux * ux + uy * uy;
-                    vmax2 = v2 > vmax2 ? v2 : vmax2;
-                    sum += xk + yk;
-                  }
-                });
+  for_my_ranges(
+      ranges, omp_get_thread_num(), omp_get_num_threads(),
+      [&](std::size_t b, std::size_t e) { drift_blocks<true>(arrays, h, dt, b, e, vmax2, sum); });
   // The search's candidates stay valid while no block is farther than half the margin from
   // where the search saw it (a pair closes by at most both displacements). `moved` bounds that
   // distance by the fastest speed times the time, at no cost; when the bound reaches half the
@@ -81,6 +80,7 @@ void DriftStage::run(World& w) {
   }
   w.s.time += dt;
   w.s.steps += 1;
+  w.hot_step = w.s.steps;
   if (!std::isfinite(sum)) throw_if_not_finite(w);  // the step's number, as the kick would name it
 }
 

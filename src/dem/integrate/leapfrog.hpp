@@ -4,7 +4,8 @@
 //   kick:  v += F/m dt/2                     (v synchronised with x again)
 // Rationale: second order, symplectic for conservative forces, and positions, velocities and
 // forces are synchronised at the end of every step, so energies, checkpoints and edits between
-// steps see one consistent state. The drift also measures how far the farthest block has moved
+// steps see one consistent state. The drift writes the pair loop's packed record of each block
+// as it moves it (integrate/drift_blocks.hpp), and measures how far the farthest block has moved
 // from where the last search saw it (more than half the margin: a new search). The drift checks
 // that the positions stayed finite, the kick the velocities and spins, and both name the first
 // block that did not. Without an effect stage between the forces and the kick, the force stage

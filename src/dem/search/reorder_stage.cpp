@@ -134,7 +134,8 @@ bool apply_block_order(State& s, const std::vector<std::int32_t>& order) {
 bool reorder_blocks(World& w) {
   const std::vector<std::int32_t> order = spatial_order(w.s.blocks, 2.0 * w.r_max + w.margin);
   if (!apply_block_order(w.s, order)) return false;
-  w.need_search = true;  // new pair lists and incidence in the new order, this step
+  w.need_search = true;            // new pair lists and incidence in the new order, this step
+  w.hot_step = ~std::uint64_t{0};  // the drift's packed copy is in the old order
   return true;
 }
 

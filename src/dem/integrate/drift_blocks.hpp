@@ -1,0 +1,88 @@
+// The drift's loop over a range of blocks (integrate/leapfrog.hpp has the scheme), in a header so
+// that tests/test_block_loops.cpp can hold the two-lane loop against the scalar one.
+// Rationale: on one thread the loop was bound by the instructions it issued (a block an
+// iteration, scalar), not by memory: two blocks a step in SSE2 lanes (every x86-64), the scalar
+// loop's operations in the same order, give the same bits in fewer instructions. The drift also
+// writes the pair loop's packed record of each block (HotBlock) from the values in hand.
+#pragma once
+#include <cstddef>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "contact/contact_lists.hpp"
+
+namespace dem {
+
+// The drift's arrays, as locals: the loop stores doubles through these, and pointers reached
+// through a lambda's captured references were read again every iteration.
+struct DriftArrays {
+  double *x, *y, *vx, *vy, *an, *om;
+  const double *fx, *fy, *tq, *im, *ii, *radius;
+  HotBlock* hot;  // the contact stage's packed copy, written here as the blocks move
+};
+static_assert(sizeof(HotBlock) == 6 * sizeof(double), "the lanes store a record as 6 doubles");
+
+// The drift of blocks [b, e): the half kick, then the positions, and each block's packed record
+// for the pair loop (contact_lists.hpp: HotBlock) from the values in hand, which saves the
+// contact stage a pass over six arrays. vmax2 takes the largest squared speed, sum the
+// positions' sum (only its finiteness is read: any order will do).
+template <bool kLanes>
+void drift_blocks(const DriftArrays a, double h, double dt, std::size_t b, std::size_t e,
+                  double& vmax2_out, double& sum_out) {
+  double vmax2 = vmax2_out, sum = sum_out;
+  std::size_t k = b;
+#if defined(__SSE2__)
+  if constexpr (kLanes) {
+    // Two blocks at a time, the scalar loop's operations lane by lane.
+    const __m128d vh = _mm_set1_pd(h), vdt = _mm_set1_pd(dt);
+    __m128d vmax = _mm_set1_pd(vmax2), vsum = _mm_setzero_pd();
+    for (; k + 2 <= e; k += 2) {
+      const __m128d ux =
+          _mm_add_pd(_mm_loadu_pd(a.vx + k),
+                     _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(a.fx + k), _mm_loadu_pd(a.im + k)), vh));
+      const __m128d uy =
+          _mm_add_pd(_mm_loadu_pd(a.vy + k),
+                     _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(a.fy + k), _mm_loadu_pd(a.im + k)), vh));
+      const __m128d wk =
+          _mm_add_pd(_mm_loadu_pd(a.om + k),
+                     _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(a.tq + k), _mm_loadu_pd(a.ii + k)), vh));
+      _mm_storeu_pd(a.vx + k, ux), _mm_storeu_pd(a.vy + k, uy), _mm_storeu_pd(a.om + k, wk);
+      const __m128d xk = _mm_add_pd(_mm_loadu_pd(a.x + k), _mm_mul_pd(ux, vdt));
+      const __m128d yk = _mm_add_pd(_mm_loadu_pd(a.y + k), _mm_mul_pd(uy, vdt));
+      _mm_storeu_pd(a.x + k, xk), _mm_storeu_pd(a.y + k, yk);
+      _mm_storeu_pd(a.an + k, _mm_add_pd(_mm_loadu_pd(a.an + k), _mm_mul_pd(wk, vdt)));
+      const __m128d r = _mm_loadu_pd(a.radius + k);
+      double* h0 = &a.hot[k].x;  // records k and k + 1, twelve doubles in a row
+      _mm_storeu_pd(h0, _mm_unpacklo_pd(xk, yk));
+      _mm_storeu_pd(h0 + 2, _mm_unpacklo_pd(ux, uy));
+      _mm_storeu_pd(h0 + 4, _mm_unpacklo_pd(wk, r));
+      _mm_storeu_pd(h0 + 6, _mm_unpackhi_pd(xk, yk));
+      _mm_storeu_pd(h0 + 8, _mm_unpackhi_pd(ux, uy));
+      _mm_storeu_pd(h0 + 10, _mm_unpackhi_pd(wk, r));
+      const __m128d v2 = _mm_add_pd(_mm_mul_pd(ux, ux), _mm_mul_pd(uy, uy));
+      vmax = _mm_max_pd(v2, vmax);  // a NaN speed is not kept: the positions' sum catches it
+      vsum = _mm_add_pd(vsum, _mm_add_pd(xk, yk));
+    }
+    alignas(16) double lanes[2];
+    _mm_store_pd(lanes, vmax);
+    vmax2 = lanes[0] > lanes[1] ? lanes[0] : lanes[1];
+    _mm_store_pd(lanes, vsum);
+    sum += lanes[0] + lanes[1];
+  }
+#endif
+  for (; k < e; ++k) {
+    const double ux = a.vx[k] + a.fx[k] * a.im[k] * h, uy = a.vy[k] + a.fy[k] * a.im[k] * h;
+    const double wk = a.om[k] + a.tq[k] * a.ii[k] * h;
+    a.vx[k] = ux, a.vy[k] = uy, a.om[k] = wk;
+    const double xk = a.x[k] + ux * dt, yk = a.y[k] + uy * dt;
+    a.x[k] = xk, a.y[k] = yk, a.an[k] += wk * dt;
+    a.hot[k] = {xk, yk, ux, uy, wk, a.radius[k]};
+    const double v2 = ux * ux + uy * uy;
+    vmax2 = v2 > vmax2 ? v2 : vmax2;
+    sum += xk + yk;
+  }
+  vmax2_out = vmax2, sum_out = sum;
+}
+
+}  // namespace dem

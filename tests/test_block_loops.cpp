@@ -1,0 +1,200 @@
+// The per-block loops' two-lane paths give bit for bit what their scalar loops give: the drift
+// (integrate/drift_blocks.hpp: velocities, positions, angles, the packed records, the largest
+// speed) and the force gather with or without gravity and the kick (contact/force_gather.hpp:
+// forces, velocities), over ranges of odd and even length starting anywhere, with blocks that
+// touch walls (the gather's scalar fallback) at even and odd places, and with values that are not
+// finite, which both paths must report.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "contact/force_gather.hpp"
+#include "integrate/drift_blocks.hpp"
+#include "world.hpp"
+
+using namespace dem;
+
+namespace {
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+std::vector<double> draw(std::mt19937& g, std::size_t n, double lo, double hi) {
+  std::uniform_real_distribution<double> u(lo, hi);
+  std::vector<double> v(n);
+  for (double& x : v) x = u(g);
+  return v;
+}
+
+struct DriftData {
+  std::vector<double> x, y, vx, vy, an, om, fx, fy, tq, im, ii, r;
+  std::vector<HotBlock> hot;
+  DriftData(std::size_t n, unsigned seed) {
+    std::mt19937 g(seed);
+    x = draw(g, n, -2.0, 2.0), y = draw(g, n, 0.0, 1.0), vx = draw(g, n, -3.0, 3.0);
+    vy = draw(g, n, -3.0, 3.0), an = draw(g, n, -6.0, 6.0), om = draw(g, n, -50.0, 50.0);
+    fx = draw(g, n, -1.0, 1.0), fy = draw(g, n, -1.0, 1.0), tq = draw(g, n, -1e-3, 1e-3);
+    im = draw(g, n, 50.0, 500.0), ii = draw(g, n, 1e7, 1e9), r = draw(g, n, 8e-4, 1.2e-3);
+    hot.assign(n, HotBlock{-1.0, -1.0, -1.0, -1.0, -1.0, -1.0});
+  }
+  DriftArrays arrays() {
+    return {x.data(),  y.data(),  vx.data(), vy.data(), an.data(), om.data(), fx.data(),
+            fy.data(), tq.data(), im.data(), ii.data(), r.data(),  hot.data()};
+  }
+  bool same(const DriftData& o) const {
+    return same_bits(x, o.x) && same_bits(y, o.y) && same_bits(vx, o.vx) && same_bits(vy, o.vy) &&
+           same_bits(an, o.an) && same_bits(om, o.om) && same_bits(hot, o.hot);
+  }
+};
+
+struct Range {
+  std::size_t b, e;
+};
+std::vector<Range> ranges_of(std::size_t n) {
+  std::vector<Range> out{{0, n}};
+  if (n > 1) out.push_back({1, n});
+  if (n > 4) out.push_back({3, n - n / 3});
+  if (n > 2) out.push_back({n - 2, n - 1});
+  return out;
+}
+
+struct GatherData {
+  std::vector<std::int32_t> woff;
+  std::vector<std::uint8_t> ca;
+  std::vector<BlockForce> sums;
+  std::vector<double> cfx, cfy, ctq, fx, fy, tq, mass, im, ii, vx, vy, om;
+  // Each block touches walls with the probability `walls` (0-2 contacts, some not active).
+  GatherData(std::size_t n, unsigned seed, double walls) {
+    std::mt19937 g(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    woff.assign(n + 1, 0);
+    for (std::size_t k = 0; k < n; ++k)
+      woff[k + 1] = woff[k] + (u(g) < walls ? 1 + static_cast<int>(u(g) * 2.0) : 0);
+    const std::size_t nw = static_cast<std::size_t>(woff[n]);
+    ca.resize(nw);
+    for (auto& a : ca) a = u(g) < 0.7;
+    cfx = draw(g, nw, -1.0, 1.0), cfy = draw(g, nw, -1.0, 1.0), ctq = draw(g, nw, -1e-3, 1e-3);
+    sums.resize(n);
+    for (auto& s : sums) s = {u(g) - 0.5, u(g) - 0.5, 1e-3 * (u(g) - 0.5)};
+    fx.assign(n, -7.0), fy.assign(n, -7.0), tq.assign(n, -7.0);
+    mass = draw(g, n, 2e-3, 2e-2), im = draw(g, n, 50.0, 500.0), ii = draw(g, n, 1e7, 1e9);
+    vx = draw(g, n, -3.0, 3.0), vy = draw(g, n, -3.0, 3.0), om = draw(g, n, -50.0, 50.0);
+  }
+  GatherArrays arrays() {
+    return {woff.data(), ca.data(), sums.data(), cfx.data(), cfy.data(),
+            ctq.data(),  fx.data(), fy.data(),   tq.data(),  mass.data(),
+            im.data(),   ii.data(), vx.data(),   vy.data(),  om.data()};
+  }
+  bool same(const GatherData& o) const {
+    return same_bits(fx, o.fx) && same_bits(fy, o.fy) && same_bits(tq, o.tq) &&
+           same_bits(vx, o.vx) && same_bits(vy, o.vy) && same_bits(om, o.om);
+  }
+};
+
+template <bool kGravity, bool kKick>
+void check_gather(const World& w, std::size_t n, unsigned seed, double walls) {
+  for (const Range& r : ranges_of(n)) {
+    GatherData a(n, seed, walls), s(n, seed, walls);
+    const bool bad_a =
+        gather_blocks<kGravity, false, kKick, true>(w, a.arrays(), 0.3, -9.81, 2e-6, r.b, r.e);
+    const bool bad_s =
+        gather_blocks<kGravity, false, kKick, false>(w, s.arrays(), 0.3, -9.81, 2e-6, r.b, r.e);
+    INFO("n " << n << " range " << r.b << "-" << r.e << " walls " << walls << " gravity "
+              << kGravity << " kick " << kKick);
+    REQUIRE(a.same(s));
+    REQUIRE(!bad_a);
+    REQUIRE(!bad_s);
+    // Outside the range nothing moved; inside, every force was written.
+    const GatherData before(n, seed, walls);
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool in = k >= r.b && k < r.e;
+      REQUIRE((a.fx[k] == before.fx[k]) == !in);  // -7 before; a drawn sum is never -7
+      if (!in) REQUIRE(a.vx[k] == before.vx[k]);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("drift: two lanes give the scalar loop's bits", "[loops]") {
+  for (std::size_t n : {0, 1, 2, 3, 7, 36, 37, 1001}) {
+    for (const Range& r : ranges_of(n)) {
+      DriftData a(n, 11u + static_cast<unsigned>(n)), s(n, 11u + static_cast<unsigned>(n));
+      const DriftData before = a;
+      double vmax_a = 0.0, sum_a = 0.0, vmax_s = 0.0, sum_s = 0.0;
+      drift_blocks<true>(a.arrays(), 1e-6, 2e-6, r.b, r.e, vmax_a, sum_a);
+      drift_blocks<false>(s.arrays(), 1e-6, 2e-6, r.b, r.e, vmax_s, sum_s);
+      INFO("n " << n << " range " << r.b << "-" << r.e);
+      REQUIRE(a.same(s));
+      REQUIRE(vmax_a == vmax_s);  // a max is exact in any order
+      REQUIRE(std::isfinite(sum_a));
+      REQUIRE(std::isfinite(sum_s));
+      double vmax = 0.0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const bool in = k >= r.b && k < r.e;
+        REQUIRE((a.x[k] == before.x[k]) == !in);  // a drifted block moved (its velocity is not 0)
+        if (!in) {
+          REQUIRE(a.hot[k].x == -1.0);
+          continue;
+        }
+        const HotBlock& h = a.hot[k];
+        REQUIRE((h.x == a.x[k] && h.y == a.y[k] && h.vx == a.vx[k] && h.vy == a.vy[k] &&
+                 h.spin == a.om[k] && h.radius == a.r[k]));
+        vmax = std::max(vmax, a.vx[k] * a.vx[k] + a.vy[k] * a.vy[k]);
+      }
+      REQUIRE(vmax_a == vmax);
+    }
+  }
+}
+
+TEST_CASE("drift: a force that is not finite shows in the positions' sum on both paths",
+          "[loops]") {
+  const double bad_values[] = {std::numeric_limits<double>::quiet_NaN(),
+                               std::numeric_limits<double>::infinity()};
+  for (std::size_t at : {std::size_t{0}, std::size_t{5}, std::size_t{8}}) {  // lanes, lanes, tail
+    for (double v : bad_values) {
+      DriftData a(9, 3), s(9, 3);
+      a.fx[at] = s.fx[at] = v;
+      double vmax_a = 0.0, sum_a = 0.0, vmax_s = 0.0, sum_s = 0.0;
+      drift_blocks<true>(a.arrays(), 1e-6, 2e-6, 0, 9, vmax_a, sum_a);
+      drift_blocks<false>(s.arrays(), 1e-6, 2e-6, 0, 9, vmax_s, sum_s);
+      INFO("block " << at << " value " << v);
+      REQUIRE(!std::isfinite(sum_a));
+      REQUIRE(!std::isfinite(sum_s));
+      if (std::isnan(v)) REQUIRE(std::isfinite(vmax_a));  // a NaN speed is not kept
+      REQUIRE(vmax_a == vmax_s);
+    }
+  }
+}
+
+TEST_CASE("force gather: two lanes give the scalar loop's bits", "[loops]") {
+  const World w;  // only the polygon loops read it
+  for (std::size_t n : {0, 1, 2, 3, 8, 37, 1000}) {
+    for (double walls : {0.0, 0.05, 0.4, 1.0}) {
+      const unsigned seed = 5u + static_cast<unsigned>(n);
+      check_gather<true, true>(w, n, seed, walls);
+      check_gather<true, false>(w, n, seed, walls);
+      check_gather<false, true>(w, n, seed, walls);
+      check_gather<false, false>(w, n, seed, walls);
+    }
+  }
+}
+
+TEST_CASE("force gather: a force that is not finite is reported on both paths", "[loops]") {
+  const World w;
+  for (std::size_t at : {std::size_t{0}, std::size_t{3}, std::size_t{8}}) {
+    for (int part = 0; part < 3; ++part) {  // the force's x, y or the torque
+      const double walls = at == 3 ? 0.5 : 0.0;
+      GatherData a(9, 21, walls), s(9, 21, walls);
+      (&a.sums[at].fx)[part] = (&s.sums[at].fx)[part] = std::numeric_limits<double>::quiet_NaN();
+      INFO("block " << at << " part " << part << " walls " << walls);
+      REQUIRE(gather_blocks<true, false, true, true>(w, a.arrays(), 0.0, -9.81, 2e-6, 0, 9));
+      REQUIRE(gather_blocks<true, false, true, false>(w, s.arrays(), 0.0, -9.81, 2e-6, 0, 9));
+    }
+  }
+}
