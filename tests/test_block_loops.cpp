@@ -42,9 +42,9 @@ struct DriftData {
     im = draw(g, n, 50.0, 500.0), ii = draw(g, n, 1e7, 1e9), r = draw(g, n, 8e-4, 1.2e-3);
     hot.assign(n, HotBlock{-1.0, -1.0, -1.0, -1.0, -1.0, -1.0});
   }
-  DriftArrays arrays() {
-    return {x.data(),  y.data(),  vx.data(), vy.data(), an.data(), om.data(), fx.data(),
-            fy.data(), tq.data(), im.data(), ii.data(), r.data(),  hot.data()};
+  DriftArrays arrays(bool stream = false) {
+    return {x.data(),  y.data(),  vx.data(), vy.data(), an.data(), om.data(),  fx.data(),
+            fy.data(), tq.data(), im.data(), ii.data(), r.data(),  hot.data(), stream};
   }
   bool same(const DriftData& o) const {
     return same_bits(x, o.x) && same_bits(y, o.y) && same_bits(vx, o.vx) && same_bits(vy, o.vy) &&
@@ -131,6 +131,11 @@ TEST_CASE("drift: two lanes give the scalar loop's bits", "[loops]") {
       drift_blocks<false>(s.arrays(), 1e-6, 2e-6, r.b, r.e, vmax_s, sum_s);
       INFO("n " << n << " range " << r.b << "-" << r.e);
       REQUIRE(a.same(s));
+      DriftData streamed(n, 11u + static_cast<unsigned>(n));  // the records stored past the caches
+      double vmax_t = 0.0, sum_t = 0.0;
+      drift_blocks<true>(streamed.arrays(true), 1e-6, 2e-6, r.b, r.e, vmax_t, sum_t);
+      REQUIRE(streamed.same(s));
+      REQUIRE(vmax_t == vmax_s);
       REQUIRE(vmax_a == vmax_s);  // a max is exact in any order
       REQUIRE(std::isfinite(sum_a));
       REQUIRE(std::isfinite(sum_s));

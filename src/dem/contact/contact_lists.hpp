@@ -16,8 +16,9 @@
 namespace dem {
 
 // What the pair loop reads of a block, packed in one cache line's worth (Box2D's hot/cold
-// split): the partner j is a random access, and one line beats six arrays.
-struct HotBlock {
+// split): the partner j is a random access, and one line beats six arrays. 16-byte aligned:
+// the drift may write it with non-temporal stores (integrate/drift_blocks.hpp).
+struct alignas(16) HotBlock {
   double x, y, vx, vy, spin, radius;
 };
 

@@ -20,8 +20,27 @@ struct DriftArrays {
   double *x, *y, *vx, *vy, *an, *om;
   const double *fx, *fy, *tq, *im, *ii, *radius;
   HotBlock* hot;  // the contact stage's packed copy, written here as the blocks move
+  // The records written past the caches (non-temporal stores): worth it once they outgrow a
+  // core's L2 (kStreamHotBytes).
+  bool stream;
 };
 static_assert(sizeof(HotBlock) == 6 * sizeof(double), "the lanes store a record as 6 doubles");
+
+// From this size of the packed copy on, the drift writes it with non-temporal stores: a normal
+// store first reads each line it writes (the copy is written whole, never read here), and once
+// the copy is out of a core's L2 that read is wasted traffic. Measured with both ways alternating
+// in one process on the tiled piles (docs/performance.md): 1e4 discs (0.48 MB) +0.1 and +2 %,
+// 4e4 -1.9 %, 1e5 -4 to -6 %, 1e6 -2.7 % on one thread; -3 to -6 % on two.
+inline constexpr std::size_t kStreamHotBytes = std::size_t{1} << 20;
+
+#if defined(__SSE2__)
+inline void put_pd(double* p, __m128d v, bool stream) {  // p 16-byte aligned when streaming
+  if (stream)
+    _mm_stream_pd(p, v);
+  else
+    _mm_storeu_pd(p, v);
+}
+#endif
 
 // The drift of blocks [b, e): the half kick, then the positions, and each block's packed record
 // for the pair loop (contact_lists.hpp: HotBlock) from the values in hand, which saves the
@@ -54,16 +73,17 @@ void drift_blocks(const DriftArrays a, double h, double dt, std::size_t b, std::
       _mm_storeu_pd(a.an + k, _mm_add_pd(_mm_loadu_pd(a.an + k), _mm_mul_pd(wk, vdt)));
       const __m128d r = _mm_loadu_pd(a.radius + k);
       double* h0 = &a.hot[k].x;  // records k and k + 1, twelve doubles in a row
-      _mm_storeu_pd(h0, _mm_unpacklo_pd(xk, yk));
-      _mm_storeu_pd(h0 + 2, _mm_unpacklo_pd(ux, uy));
-      _mm_storeu_pd(h0 + 4, _mm_unpacklo_pd(wk, r));
-      _mm_storeu_pd(h0 + 6, _mm_unpackhi_pd(xk, yk));
-      _mm_storeu_pd(h0 + 8, _mm_unpackhi_pd(ux, uy));
-      _mm_storeu_pd(h0 + 10, _mm_unpackhi_pd(wk, r));
+      put_pd(h0, _mm_unpacklo_pd(xk, yk), a.stream);
+      put_pd(h0 + 2, _mm_unpacklo_pd(ux, uy), a.stream);
+      put_pd(h0 + 4, _mm_unpacklo_pd(wk, r), a.stream);
+      put_pd(h0 + 6, _mm_unpackhi_pd(xk, yk), a.stream);
+      put_pd(h0 + 8, _mm_unpackhi_pd(ux, uy), a.stream);
+      put_pd(h0 + 10, _mm_unpackhi_pd(wk, r), a.stream);
       const __m128d v2 = _mm_add_pd(_mm_mul_pd(ux, ux), _mm_mul_pd(uy, uy));
       vmax = _mm_max_pd(v2, vmax);  // a NaN speed is not kept: the positions' sum catches it
       vsum = _mm_add_pd(vsum, _mm_add_pd(xk, yk));
     }
+    if (a.stream) _mm_sfence();  // the streamed lines before what follows
     alignas(16) double lanes[2];
     _mm_store_pd(lanes, vmax);
     vmax2 = lanes[0] > lanes[1] ? lanes[0] : lanes[1];

@@ -43,7 +43,8 @@ void DriftStage::run(World& w) {
                            B.inv_mass.data(),
                            B.inv_inertia.data(),
                            B.radius.data(),
-                           w.hot.data()};
+                           w.hot.data(),
+                           B.size() * sizeof(HotBlock) > kStreamHotBytes};
   double vmax2 = 0.0;
   // The positions' sum: NaN or infinite when any position is (one add a block; a finite sum is
   // all the check needs, whatever its rounding, so the threads may add in any order).
