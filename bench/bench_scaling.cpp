@@ -7,7 +7,8 @@
 // wide and 100 discs high (a pile 1,000 discs high would squeeze its bottom discs by 80 % of a
 // radius at kn = 1e5 N/m). A pile is built from the cached tile, not settled for hours
 // (CLARIFICATIONS.md). --shuffle numbers the discs in random order (the order a generator or a
-// long flow leaves them in); --reorder K re-orders them spatially every K steps.
+// long flow leaves them in); --reorder K re-orders them spatially every K steps. --png FILE
+// draws each round's rates, and FILE-ratio.png each round's ratios to the 10,000-disc pile.
 #include <omp.h>
 
 #include <algorithm>
@@ -159,13 +160,35 @@ int main(int argc, char** argv) {
         << r.contacts_per_disc << ',' << r.searches_per_1000 << '\n';
   }
 #ifdef SAND_BENCH_PLOTS
-  if (!png.empty()) {
-    acc::Series s{"SAND, " + std::to_string(threads) + " thread(s)", {}, {}};
-    for (const Row& r : rows) s.x.push_back(r.n), s.y.push_back(r.rate / 1e6);
+  if (!png.empty() && !rows.empty()) {
+    // Each round's rates as one line (the piles of a round are timed close together; the
+    // machine's speed moves between rounds), and each round's ratios to its 10,000-disc rate
+    // beside the target's floor (0.8) in a second chart, FILE with "-ratio" before ".png".
+    std::vector<acc::Series> rates, ratios;
+    for (int r = 0; r < rounds; ++r) {
+      acc::Series a{"round " + std::to_string(r + 1), {}, {}}, b = a;
+      for (const Pile& p : piles) {
+        a.x.push_back(p.n), a.y.push_back(p.rates[static_cast<std::size_t>(r)] / 1e6);
+        b.x.push_back(p.n), b.y.push_back(p.ratios[static_cast<std::size_t>(r)]);
+      }
+      rates.push_back(a), ratios.push_back(b);
+    }
+    acc::Series floor{"target: 0.8", {}, {}};
+    for (const Row& r : rows) floor.x.push_back(r.n), floor.y.push_back(0.8);
+    ratios.push_back(floor);
+    const std::string title = "settled pile, 100 discs high, " + std::to_string(threads) +
+                              " thread(s), " + std::to_string(steps) + " steps a round";
     acc::save_chart_png(png,
-                        {"Throughput versus pile size (settled pile, 100 discs high)", "discs",
+                        {"Throughput versus pile size (" + title + ")", "discs",
                          "million particle-steps per second", true, false},
-                        {s});
+                        rates);
+    std::string ratio_png = png;
+    const std::size_t dot = ratio_png.rfind(".png");
+    ratio_png.insert(dot == std::string::npos ? ratio_png.size() : dot, "-ratio");
+    acc::save_chart_png(ratio_png,
+                        {"Rate over the same round's 10,000-disc rate (" + title + ")", "discs",
+                         "ratio", true, false},
+                        ratios);
   }
 #else
   if (!png.empty()) std::fprintf(stderr, "bench_scaling: built without Qt Charts: no PNG\n");
