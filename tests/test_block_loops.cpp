@@ -1,9 +1,9 @@
 // The per-block loops' two-lane paths give bit for bit what their scalar loops give: the drift
 // (integrate/drift_blocks.hpp: velocities, positions, angles, the packed records, the largest
-// speed) and the force gather with or without gravity and the kick (contact/force_gather.hpp:
-// forces, velocities), over ranges of odd and even length starting anywhere, with blocks that
-// touch walls (the gather's scalar fallback) at even and odd places, and with values that are not
-// finite, which both paths must report.
+// speed), the kick stage's loop (integrate/kick_blocks.hpp) and the force gather with or without
+// gravity and the kick (contact/force_gather.hpp: forces, velocities), over ranges of odd and even
+// length starting anywhere, with blocks that touch walls (the gather's scalar fallback) at even and
+// odd places, and with values that are not finite, which both paths must report.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -13,6 +13,7 @@
 
 #include "contact/force_gather.hpp"
 #include "integrate/drift_blocks.hpp"
+#include "integrate/kick_blocks.hpp"
 #include "world.hpp"
 
 using namespace dem;
@@ -21,7 +22,9 @@ namespace {
 
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+  // memcmp must not see the null data() of an empty vector.
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 std::vector<double> draw(std::mt19937& g, std::size_t n, double lo, double hi) {
@@ -45,6 +48,9 @@ struct DriftData {
   DriftArrays arrays(bool stream = false) {
     return {x.data(),  y.data(),  vx.data(), vy.data(), an.data(), om.data(),  fx.data(),
             fy.data(), tq.data(), im.data(), ii.data(), r.data(),  hot.data(), stream};
+  }
+  KickArrays kick_arrays() {
+    return {vx.data(), vy.data(), om.data(), fx.data(), fy.data(), tq.data(), im.data(), ii.data()};
   }
   bool same(const DriftData& o) const {
     return same_bits(x, o.x) && same_bits(y, o.y) && same_bits(vx, o.vx) && same_bits(vy, o.vy) &&
@@ -200,6 +206,32 @@ TEST_CASE("force gather: a force that is not finite is reported on both paths", 
       INFO("block " << at << " part " << part << " walls " << walls);
       REQUIRE(gather_blocks<true, false, true, true>(w, a.arrays(), 0.0, -9.81, 2e-6, 0, 9));
       REQUIRE(gather_blocks<true, false, true, false>(w, s.arrays(), 0.0, -9.81, 2e-6, 0, 9));
+    }
+  }
+}
+
+TEST_CASE("kick: two lanes give the scalar loop's bits and report what is not finite", "[loops]") {
+  for (std::size_t n : {0, 1, 2, 3, 7, 36, 37, 1001}) {
+    for (const Range& r : ranges_of(n)) {
+      DriftData a(n, 31u + static_cast<unsigned>(n)), s(n, 31u + static_cast<unsigned>(n));
+      const DriftData before = a;
+      INFO("n " << n << " range " << r.b << "-" << r.e);
+      REQUIRE(!kick_blocks<true>(a.kick_arrays(), 1e-6, r.b, r.e));
+      REQUIRE(!kick_blocks<false>(s.kick_arrays(), 1e-6, r.b, r.e));
+      REQUIRE(a.same(s));
+      for (std::size_t k = 0; k < n; ++k)  // kicked inside the range only
+        REQUIRE((a.vx[k] == before.vx[k]) == (k < r.b || k >= r.e));
+    }
+  }
+  for (std::size_t at : {std::size_t{0}, std::size_t{5}, std::size_t{8}}) {  // lanes, lanes, tail
+    for (int part = 0; part < 3; ++part) {
+      DriftData a(9, 4), s(9, 4);
+      double* fa[3] = {a.fx.data(), a.fy.data(), a.tq.data()};
+      double* fs[3] = {s.fx.data(), s.fy.data(), s.tq.data()};
+      fa[part][at] = fs[part][at] = std::numeric_limits<double>::quiet_NaN();
+      INFO("block " << at << " part " << part);
+      REQUIRE(kick_blocks<true>(a.kick_arrays(), 1e-6, 0, 9));
+      REQUIRE(kick_blocks<false>(s.kick_arrays(), 1e-6, 0, 9));
     }
   }
 }

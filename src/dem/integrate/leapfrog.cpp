@@ -6,6 +6,7 @@
 
 #include "block_ranges.hpp"
 #include "integrate/drift_blocks.hpp"
+#include "integrate/kick_blocks.hpp"
 #include "parallel.hpp"
 #include "unstable.hpp"
 #include "world.hpp"
@@ -87,21 +88,14 @@ void DriftStage::run(World& w) {
 
 void KickStage::run(World& w) {
   BlockArrays& B = w.s.blocks;
+  const KickArrays arrays{B.vx.data(), B.vy.data(),     B.spin.data(),     B.fx.data(),
+                          B.fy.data(), B.torque.data(), B.inv_mass.data(), B.inv_inertia.data()};
   const double h = 0.5 * w.dt;
-  double* vx = B.vx.data();
-  double* vy = B.vy.data();
-  double* om = B.spin.data();
-  const double *fx = B.fx.data(), *fy = B.fy.data(), *tq = B.torque.data();
-  const double *im = B.inv_mass.data(), *ii = B.inv_inertia.data();
   int bad = 0;
   const BlockRanges ranges = block_ranges(w);
 #pragma omp parallel num_threads(ranges.count) reduction(| : bad) if (ranges.count > 1)
   for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
-                [&](std::size_t b, std::size_t e) {
-                  for (std::size_t k = b; k < e; ++k) {
-                    bad |= !half_kick(vx[k], vy[k], om[k], fx[k], fy[k], tq[k], im[k], ii[k], h);
-                  }
-                });
+                [&](std::size_t b, std::size_t e) { bad |= kick_blocks<true>(arrays, h, b, e); });
   if (bad) throw_if_not_finite(w);
 }
 
