@@ -67,38 +67,44 @@ void FluidStage::run(World& w) {
   const double lin = f_.drag == DragLaw::Quadratic ? 0.0 : f_.linear * f_.viscosity * L;
   const ShapeStore& S = w.s.shapes;
   const Vec2* world_vertices = w.poly_world.data();
+  // The arrays as locals: the loop stores doubles, and members read through `B` were read again.
+  const double *rad = B.radius.data(), *xs = B.x.data(), *ys = B.y.data();
+  const double *vxs = B.vx.data(), *vys = B.vy.data(), *spin = B.spin.data();
+  const std::int32_t* shape = B.shape.data();
+  double *fx = B.fx.data(), *fy = B.fy.data(), *torque = B.torque.data();
+  double *diss_k = diss_.data(), *work_k = work_.data();
 #pragma omp parallel for schedule(static) if (n > kParallelBlocks)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const double r = B.radius[k];
-    if (B.y[k] - r >= level) continue;  // above the surface (a polygon's bounding circle too)
+    const double r = rad[k];
+    if (ys[k] - r >= level) continue;  // above the surface (a polygon's bounding circle too)
     double area, sub;
     Vec2 lever{};  // from the centre of mass to the centre of buoyancy
-    if (B.shape[k] < 0) {
+    if (shape[k] < 0) {
       area = kPi * r * r;
-      sub = submerged_disc_area(r, level - (B.y[k] - r));
+      sub = submerged_disc_area(r, level - (ys[k] - r));
     } else {
-      const Vec2* v = world_vertices + S.offset[B.shape[k]];
-      const int nv = S.count(B.shape[k]);
+      const Vec2* v = world_vertices + S.offset[shape[k]];
+      const int nv = S.count(shape[k]);
       area = clip_below(v, nv, std::numeric_limits<double>::infinity()).area;
       const Clipped c = clip_below(v, nv, level);
       sub = c.area;
-      lever = c.centroid - Vec2{B.x[k], B.y[k]};
+      lever = c.centroid - Vec2{xs[k], ys[k]};
     }
     if (!(sub > 0.0)) continue;
     const double frac = sub / area;
     const Vec2 fb = g * (-rho * sub * L);
-    const Vec2 v{B.vx[k], B.vy[k]};
+    const Vec2 v{vxs[k], vys[k]};
     const Vec2 u = v - vf;
     const double speed = norm(u);
-    const double diameter = B.shape[k] < 0 ? 2.0 * r : 2.0 * std::sqrt(area / kPi);
+    const double diameter = shape[k] < 0 ? 2.0 * r : 2.0 * std::sqrt(area / kPi);
     const double c = (quad * diameter * speed + lin) * frac;
     const Vec2 fd = u * -c;
-    B.fx[k] += fb.x + fd.x;
-    B.fy[k] += fb.y + fd.y;
+    fx[k] += fb.x + fd.x;
+    fy[k] += fb.y + fd.y;
     const double tq = cross(lever, fb);
-    B.torque[k] += tq;
-    diss_[k] = c * speed * speed * dt;
-    work_[k] = (dot(fb, v) + tq * B.spin[k] + dot(fd, vf)) * dt;
+    torque[k] += tq;
+    diss_k[k] = c * speed * speed * dt;
+    work_k[k] = (dot(fb, v) + tq * spin[k] + dot(fd, vf)) * dt;
   }
   double diss = 0.0, work = 0.0;
   for (std::ptrdiff_t k = 0; k < n; ++k) diss += diss_[k], work += work_[k];
