@@ -62,6 +62,19 @@ inline double damping_power(const DampArrays& A, std::size_t k, double dx, doubl
   const double om = A.om[k] + A.tq[k] * A.ii[k] * h;
   return dx * vx + dy * vy + dt_ * om;
 }
+
+// Viscous damping with coefficient c (1/s) on every block: F = -c m v, T = -c I omega, added to
+// the forces; returns the power it absorbs (W). ViscousDamping and AdaptiveDamping share it.
+double viscous_power(BlockArrays& B, double c, double h) {
+  const DampArrays A(B);
+  return chunked_power(B.size(), [A, c, h](std::size_t k) {
+    const double m = A.mass[k];
+    const double inertia = A.ii[k] > 0.0 ? 1.0 / A.ii[k] : 0.0;
+    const double dx = -c * m * A.vx[k], dy = -c * m * A.vy[k], dt_ = -c * inertia * A.om[k];
+    A.fx[k] += dx, A.fy[k] += dy, A.tq[k] += dt_;
+    return -damping_power(A, k, dx, dy, dt_, h);
+  });
+}
 }  // namespace
 
 void LocalDamping::run(World& w) {
@@ -79,17 +92,7 @@ void LocalDamping::run(World& w) {
 }
 
 void ViscousDamping::run(World& w) {
-  BlockArrays& B = w.s.blocks;
-  const DampArrays A(B);
-  const double c = c_, h = 0.5 * w.dt;
-  const double p = chunked_power(B.size(), [A, c, h](std::size_t k) {
-    const double m = A.mass[k];
-    const double inertia = A.ii[k] > 0.0 ? 1.0 / A.ii[k] : 0.0;
-    const double dx = -c * m * A.vx[k], dy = -c * m * A.vy[k], dt_ = -c * inertia * A.om[k];
-    A.fx[k] += dx, A.fy[k] += dy, A.tq[k] += dt_;
-    return -damping_power(A, k, dx, dy, dt_, h);
-  });
-  w.s.energy.dissipated += p * w.dt;
+  w.s.energy.dissipated += viscous_power(w.s.blocks, c_, 0.5 * w.dt) * w.dt;
 }
 
 void AdaptiveDamping::run(World& w) {
@@ -110,16 +113,7 @@ void AdaptiveDamping::run(World& w) {
       c *= 0.95;
   }
   w.s.last_kinetic = 0.5 * two_ke;
-  const DampArrays A(B);
-  const double cc = c, h = 0.5 * w.dt;
-  const double p = chunked_power(B.size(), [A, cc, h](std::size_t k) {
-    const double m = A.mass[k];
-    const double inertia = A.ii[k] > 0.0 ? 1.0 / A.ii[k] : 0.0;
-    const double dx = -cc * m * A.vx[k], dy = -cc * m * A.vy[k], dt_ = -cc * inertia * A.om[k];
-    A.fx[k] += dx, A.fy[k] += dy, A.tq[k] += dt_;
-    return -damping_power(A, k, dx, dy, dt_, h);
-  });
-  w.s.energy.dissipated += p * w.dt;
+  w.s.energy.dissipated += viscous_power(B, c, 0.5 * w.dt) * w.dt;
 }
 
 }  // namespace dem
