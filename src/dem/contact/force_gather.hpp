@@ -9,9 +9,6 @@
 // and velocities are the same bits.
 #pragma once
 #include <cstdint>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "integrate/leapfrog.hpp"
 #include "world.hpp"
@@ -89,18 +86,14 @@ bool gather_blocks(const World& w, const GatherArrays a, double gx, double gy, d
       }
       _mm_storeu_pd(a.fx + k, sx), _mm_storeu_pd(a.fy + k, sy), _mm_storeu_pd(a.tq + k, st);
       if constexpr (kKick) {
-        const __m128d im = _mm_loadu_pd(a.im + k);
-        const __m128d ux = _mm_add_pd(_mm_loadu_pd(a.vx + k), _mm_mul_pd(_mm_mul_pd(sx, im), vh));
-        const __m128d uy = _mm_add_pd(_mm_loadu_pd(a.vy + k), _mm_mul_pd(_mm_mul_pd(sy, im), vh));
-        const __m128d wk = _mm_add_pd(_mm_loadu_pd(a.om + k),
-                                      _mm_mul_pd(_mm_mul_pd(st, _mm_loadu_pd(a.ii + k)), vh));
-        _mm_storeu_pd(a.vx + k, ux), _mm_storeu_pd(a.vy + k, uy), _mm_storeu_pd(a.om + k, wk);
-        probe = _mm_add_pd(probe, _mm_add_pd(_mm_add_pd(_mm_sub_pd(ux, ux), _mm_sub_pd(uy, uy)),
-                                             _mm_sub_pd(wk, wk)));
+        const __m128d im = _mm_loadu_pd(a.im + k), ii = _mm_loadu_pd(a.ii + k);
+        const KickedX2 v = half_kick_x2(a.vx + k, a.vy + k, a.om + k, sx, sy, st, im, ii, vh);
+        store_x2(a.vx + k, a.vy + k, a.om + k, v);
+        probe = _mm_add_pd(probe, finite_probe_x2(v));
       }
       k += 2;
     }
-    bad |= _mm_movemask_pd(_mm_cmpneq_pd(probe, _mm_setzero_pd())) != 0;  // NaN: not equal
+    bad |= probe_failed_x2(probe);
   }
 #endif
   for (; k < last; ++k) bad |= gather_one<kGravity, kPolygons, kKick>(w, a, gx, gy, h, k);

@@ -11,6 +11,7 @@
 #endif
 
 #include "contact/contact_lists.hpp"
+#include "integrate/leapfrog.hpp"
 
 namespace dem {
 
@@ -57,16 +58,11 @@ void drift_blocks(const DriftArrays a, double h, double dt, std::size_t b, std::
     const __m128d vh = _mm_set1_pd(h), vdt = _mm_set1_pd(dt);
     __m128d vmax = _mm_set1_pd(vmax2), vsum = _mm_setzero_pd();
     for (; k + 2 <= e; k += 2) {
-      const __m128d ux =
-          _mm_add_pd(_mm_loadu_pd(a.vx + k),
-                     _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(a.fx + k), _mm_loadu_pd(a.im + k)), vh));
-      const __m128d uy =
-          _mm_add_pd(_mm_loadu_pd(a.vy + k),
-                     _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(a.fy + k), _mm_loadu_pd(a.im + k)), vh));
-      const __m128d wk =
-          _mm_add_pd(_mm_loadu_pd(a.om + k),
-                     _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(a.tq + k), _mm_loadu_pd(a.ii + k)), vh));
-      _mm_storeu_pd(a.vx + k, ux), _mm_storeu_pd(a.vy + k, uy), _mm_storeu_pd(a.om + k, wk);
+      const KickedX2 v =
+          half_kick_x2(a.vx + k, a.vy + k, a.om + k, _mm_loadu_pd(a.fx + k), _mm_loadu_pd(a.fy + k),
+                       _mm_loadu_pd(a.tq + k), _mm_loadu_pd(a.im + k), _mm_loadu_pd(a.ii + k), vh);
+      store_x2(a.vx + k, a.vy + k, a.om + k, v);
+      const __m128d ux = v.vx, uy = v.vy, wk = v.om;
       const __m128d xk = _mm_add_pd(_mm_loadu_pd(a.x + k), _mm_mul_pd(ux, vdt));
       const __m128d yk = _mm_add_pd(_mm_loadu_pd(a.y + k), _mm_mul_pd(uy, vdt));
       _mm_storeu_pd(a.x + k, xk), _mm_storeu_pd(a.y + k, yk);

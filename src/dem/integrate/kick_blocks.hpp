@@ -6,9 +6,6 @@
 // a step in SSE2 lanes, the scalar operations in the same order, give the same bits.
 #pragma once
 #include <cstddef>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "integrate/leapfrog.hpp"
 
@@ -30,19 +27,13 @@ bool kick_blocks(const KickArrays a, double h, std::size_t b, std::size_t e) {
     const __m128d vh = _mm_set1_pd(h);
     __m128d probe = _mm_setzero_pd();  // (v - v) summed: 0 while every value is finite
     for (; k + 2 <= e; k += 2) {
-      const __m128d im = _mm_loadu_pd(a.im + k);
-      const __m128d ux = _mm_add_pd(_mm_loadu_pd(a.vx + k),
-                                    _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(a.fx + k), im), vh));
-      const __m128d uy = _mm_add_pd(_mm_loadu_pd(a.vy + k),
-                                    _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(a.fy + k), im), vh));
-      const __m128d wk =
-          _mm_add_pd(_mm_loadu_pd(a.om + k),
-                     _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(a.tq + k), _mm_loadu_pd(a.ii + k)), vh));
-      _mm_storeu_pd(a.vx + k, ux), _mm_storeu_pd(a.vy + k, uy), _mm_storeu_pd(a.om + k, wk);
-      probe = _mm_add_pd(probe, _mm_add_pd(_mm_add_pd(_mm_sub_pd(ux, ux), _mm_sub_pd(uy, uy)),
-                                           _mm_sub_pd(wk, wk)));
+      const KickedX2 v =
+          half_kick_x2(a.vx + k, a.vy + k, a.om + k, _mm_loadu_pd(a.fx + k), _mm_loadu_pd(a.fy + k),
+                       _mm_loadu_pd(a.tq + k), _mm_loadu_pd(a.im + k), _mm_loadu_pd(a.ii + k), vh);
+      store_x2(a.vx + k, a.vy + k, a.om + k, v);
+      probe = _mm_add_pd(probe, finite_probe_x2(v));
     }
-    bad = _mm_movemask_pd(_mm_cmpneq_pd(probe, _mm_setzero_pd())) != 0;  // NaN: not equal
+    bad = probe_failed_x2(probe);
   }
 #endif
   for (; k < e; ++k)

@@ -11,6 +11,10 @@
 // block that did not. Without an effect stage between the forces and the kick, the force stage
 // does the kick in its own pass (contact/contact_stage.hpp) and KickStage is not in the pipeline.
 #pragma once
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "stage.hpp"
 
 namespace dem {
@@ -32,6 +36,32 @@ inline bool half_kick(double& vx, double& vy, double& om, double fx, double fy, 
   vx += fx * im * h, vy += fy * im * h, om += tq * ii * h;
   return finite_sum(vx, vy, om);
 }
+
+#if defined(__SSE2__)
+// half_kick for blocks k and k + 1 in SSE2 lanes, the same operations lane by lane (the same
+// bits): the drift, the force gather and the kick stage's two-block loops share it.
+struct KickedX2 {
+  __m128d vx, vy, om;
+};
+inline KickedX2 half_kick_x2(const double* vx, const double* vy, const double* om, __m128d fx,
+                             __m128d fy, __m128d tq, __m128d im, __m128d ii, __m128d h) {
+  return {_mm_add_pd(_mm_loadu_pd(vx), _mm_mul_pd(_mm_mul_pd(fx, im), h)),
+          _mm_add_pd(_mm_loadu_pd(vy), _mm_mul_pd(_mm_mul_pd(fy, im), h)),
+          _mm_add_pd(_mm_loadu_pd(om), _mm_mul_pd(_mm_mul_pd(tq, ii), h))};
+}
+inline void store_x2(double* vx, double* vy, double* om, const KickedX2& v) {
+  _mm_storeu_pd(vx, v.vx), _mm_storeu_pd(vy, v.vy), _mm_storeu_pd(om, v.om);
+}
+// finite_sum lane by lane: 0 in a lane while its three values are finite, NaN otherwise.
+inline __m128d finite_probe_x2(const KickedX2& v) {
+  return _mm_add_pd(_mm_add_pd(_mm_sub_pd(v.vx, v.vx), _mm_sub_pd(v.vy, v.vy)),
+                    _mm_sub_pd(v.om, v.om));
+}
+// True when some lane of the probes' sum is not 0 (NaN compares not equal).
+inline bool probe_failed_x2(__m128d probe) {
+  return _mm_movemask_pd(_mm_cmpneq_pd(probe, _mm_setzero_pd())) != 0;
+}
+#endif
 
 // Throws UnstableError naming the first block with a position, velocity or spin that is not
 // finite (called once a loop has seen a sign of one); returns if there is none.
