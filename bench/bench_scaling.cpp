@@ -2,13 +2,16 @@
 // from 10,000 to 1,000,000 discs), and bytes per disc.
 // Usage: bench_scaling [steps=100] [max_n=1000000] [threads=1] [--rounds R=3] [--csv FILE]
 //                      [--png FILE] [--reorder K] [--shuffle] [--min N] [--warmup W=100]
+//                      [--translate] [--settle S=20000]
 // Every pile is the same physical state: the settled 10,000-disc benchmark tile (bench/pile.hpp,
-// 100 x 100 discs) repeated side by side in one box, so a pile of N discs is N / 10,000 tiles
-// wide and 100 discs high (a pile 1,000 discs high would squeeze its bottom discs by 80 % of a
-// radius at kn = 1e5 N/m). A pile is built from the cached tile, not settled for hours
-// (CLARIFICATIONS.md). --shuffle numbers the discs in random order (the order a generator or a
-// long flow leaves them in); --reorder K re-orders them spatially every K steps. --png FILE
-// draws each round's rates, and FILE-ratio.png each round's ratios to the 10,000-disc pile.
+// 100 x 100 discs) repeated side by side in one box, every other copy mirrored, so a pile of N
+// discs is N / 10,000 tiles wide and 100 discs high (a pile 1,000 discs high would squeeze its
+// bottom discs by 80 % of a radius at kn = 1e5 N/m), then settled as the tile was (at most S
+// damped steps, cached: --settle 0 skips it; --translate repeats the tile unmirrored). A pile is
+// built from the cached tile, not settled for hours (CLARIFICATIONS.md). --shuffle numbers the
+// discs in random order (the order a generator or a long flow leaves them in); --reorder K
+// re-orders them spatially every K steps. --png FILE draws each round's rates, and
+// FILE-ratio.png each round's ratios to the 10,000-disc pile.
 #include <omp.h>
 
 #include <algorithm>
@@ -29,7 +32,7 @@
 
 namespace {
 
-dem::Scene tiled_pile(const dem::Scene& tile, int tiles, bool shuffle) {
+dem::Scene tiled_pile(const dem::Scene& tile, int tiles, bool translate) {
   dem::Scene s = tile;
   const dem::WallSpec& box = tile.walls[0];
   const double w = box.points[2].x, h = box.points[0].y;
@@ -37,18 +40,72 @@ dem::Scene tiled_pile(const dem::Scene& tile, int tiles, bool shuffle) {
   for (int t = 0; t < tiles; ++t)
     for (const dem::BlockSpec& b : tile.blocks) {
       dem::BlockSpec c = b;
+      // Every other tile is the mirror image of the first (x -> w - x), so the discs on
+      // either side of a seam are each other's reflections: a reflection moves every disc
+      // further from the discs across the seam, so the seams start without the random
+      // overlaps of a repeated tile. --translate repeats the tile unmirrored.
+      if (!translate && t % 2 == 1) {
+        c.position.x = w - c.position.x;
+        c.velocity.x = -c.velocity.x;
+        c.spin = -c.spin;  // discs: the angle does not matter
+      }
       c.position.x += t * w;
       s.blocks.push_back(c);
     }
-  if (shuffle) {
-    std::uint64_t st = 77;
-    for (std::size_t k = s.blocks.size(); k > 1; --k) {  // Fisher-Yates, a fixed seed
-      st = st * 6364136223846793005ull + 1442695040888963407ull;
-      std::swap(s.blocks[k - 1], s.blocks[(st >> 33) % k]);
-    }
-  }
   s.walls[0].points = {{0, h}, {0, 0}, {tiles * w, 0}, {tiles * w, h}};
   return s;
+}
+
+// The seams are not at rest: a seam has no wall to lean on, and a mirrored seam carries no
+// friction (the two sides move alike), so the discs by it slump, at 0.1-0.2 m/s, and use up the
+// search margin 2-3 times as often as the settled tile does (the sixth and seventh sessions'
+// figures). So a tiled pile is settled the way the tile was (bench/pile.hpp: local damping 0.7
+// until the kinetic energy is below 1e-8 J a disc, then the damping removed and the velocities
+// zeroed), in 500-step chunks, at most `max_steps`, and the positions are cached beside the
+// tile's (16 bytes a disc).
+dem::Scene settle_tiled(dem::Scene s, int tiles, bool translate, int max_steps, int threads) {
+  if (tiles == 1 || max_steps <= 0) return s;  // the tile is settled already
+  char cache[128];
+  std::snprintf(cache, sizeof cache, "bench-cache-tiled-%d-%s.bin", tiles,
+                translate ? "translated" : "mirrored");
+  if (std::FILE* f = std::fopen(cache, "rb")) {
+    std::vector<dem::Vec2> pos(s.blocks.size());
+    const bool ok = std::fread(pos.data(), sizeof(dem::Vec2), pos.size(), f) == pos.size();
+    std::fclose(f);
+    if (ok) {
+      for (std::size_t k = 0; k < pos.size(); ++k) s.blocks[k].position = pos[k];
+      return s;
+    }
+  }
+  dem::Scene damped = s;
+  damped.settings.damping = dem::DampingKind::Local;
+  damped.settings.damping_value = 0.7;
+  dem::SimulationOptions opt;
+  opt.threads = threads;
+  dem::Simulation sim(damped, opt);
+  const double n = static_cast<double>(s.blocks.size());
+  int done = 0;
+  while (done < max_steps && (done == 0 || sim.energy().kinetic > 1e-8 * n)) {
+    sim.run(500);
+    done += 500;
+  }
+  std::fprintf(stderr, "settled %zu tiled discs with local damping in %d steps: KE %.3e J\n",
+               s.blocks.size(), done, sim.energy().kinetic);
+  const dem::BlockArrays& B = sim.blocks();
+  for (std::size_t k = 0; k < B.size(); ++k) s.blocks[B.id[k]].position = {B.x[k], B.y[k]};
+  if (std::FILE* f = std::fopen(cache, "wb")) {
+    for (const dem::BlockSpec& b : s.blocks) std::fwrite(&b.position, sizeof(dem::Vec2), 1, f);
+    std::fclose(f);
+  }
+  return s;
+}
+
+void shuffle_blocks(dem::Scene& s) {
+  std::uint64_t st = 77;
+  for (std::size_t k = s.blocks.size(); k > 1; --k) {  // Fisher-Yates, a fixed seed
+    st = st * 6364136223846793005ull + 1442695040888963407ull;
+    std::swap(s.blocks[k - 1], s.blocks[(st >> 33) % k]);
+  }
 }
 
 struct Row {
@@ -68,11 +125,13 @@ struct Pile {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int steps = 100, max_n = 1000000, threads = 1, reorder = 0, min_n = 0, rounds = 3, warmup = 100;
-  bool shuffle = false;
+  int steps = 100, max_n = 1000000, threads = 1, reorder = 0, min_n = 0, rounds = 3, warmup = 100,
+      settle_steps = 20000;
+  bool shuffle = false, translate = false;
   std::string csv, png;
   if (!bench::Args("bench_scaling [steps] [max_n] [threads] [--rounds R] [--csv F] [--png F] "
-                   "[--reorder K] [--shuffle] [--min N] [--warmup W]")
+                   "[--reorder K] [--shuffle] [--translate] [--min N] [--warmup W] "
+                   "[--settle S]")
            .positional(steps)
            .positional(max_n)
            .positional(threads)
@@ -81,8 +140,10 @@ int main(int argc, char** argv) {
            .option("--reorder", reorder)
            .option("--rounds", rounds)
            .flag("--shuffle", shuffle)
+           .flag("--translate", translate)
            .option("--min", min_n)
            .option("--warmup", warmup)
+           .option("--settle", settle_steps)
            .parse(argc, argv))
     return 2;
   rounds = std::max(1, rounds);
@@ -97,7 +158,9 @@ int main(int argc, char** argv) {
     const int n = tiles * 10000;
     if (n > max_n) break;
     if (n < min_n) continue;
-    dem::Scene s = tiled_pile(tile, tiles, shuffle);
+    dem::Scene s = settle_tiled(tiled_pile(tile, tiles, translate), tiles, translate, settle_steps,
+                                std::max(threads, omp_get_num_procs()));
+    if (shuffle) shuffle_blocks(s);
     s.settings.reorder_every = reorder;
     dem::SimulationOptions opt;
     opt.threads = threads;
