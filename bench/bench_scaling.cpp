@@ -41,9 +41,11 @@ dem::Scene tiled_pile(const dem::Scene& tile, int tiles, bool translate) {
     for (const dem::BlockSpec& b : tile.blocks) {
       dem::BlockSpec c = b;
       // Every other tile is the mirror image of the first (x -> w - x), so the discs on
-      // either side of a seam are each other's reflections: a reflection moves every disc
-      // further from the discs across the seam, so the seams start without the random
-      // overlaps of a repeated tile. --translate repeats the tile unmirrored.
+      // either side of a seam are each other's reflections: a disc overlaps its own image by
+      // twice its overlap with the wall it replaced, and any other disc's image by no more
+      // than it overlaps that disc (for two points on one side of a line, the image of one is
+      // at least as far from the other). So the seams start without the random overlaps of a
+      // repeated tile. --translate repeats the tile unmirrored.
       if (!translate && t % 2 == 1) {
         c.position.x = w - c.position.x;
         c.velocity.x = -c.velocity.x;
@@ -68,36 +70,7 @@ dem::Scene settle_tiled(dem::Scene s, int tiles, bool translate, int max_steps, 
   char cache[128];
   std::snprintf(cache, sizeof cache, "bench-cache-tiled-%d-%s.bin", tiles,
                 translate ? "translated" : "mirrored");
-  if (std::FILE* f = std::fopen(cache, "rb")) {
-    std::vector<dem::Vec2> pos(s.blocks.size());
-    const bool ok = std::fread(pos.data(), sizeof(dem::Vec2), pos.size(), f) == pos.size();
-    std::fclose(f);
-    if (ok) {
-      for (std::size_t k = 0; k < pos.size(); ++k) s.blocks[k].position = pos[k];
-      return s;
-    }
-  }
-  dem::Scene damped = s;
-  damped.settings.damping = dem::DampingKind::Local;
-  damped.settings.damping_value = 0.7;
-  dem::SimulationOptions opt;
-  opt.threads = threads;
-  dem::Simulation sim(damped, opt);
-  const double n = static_cast<double>(s.blocks.size());
-  int done = 0;
-  while (done < max_steps && (done == 0 || sim.energy().kinetic > 1e-8 * n)) {
-    sim.run(500);
-    done += 500;
-  }
-  std::fprintf(stderr, "settled %zu tiled discs with local damping in %d steps: KE %.3e J\n",
-               s.blocks.size(), done, sim.energy().kinetic);
-  const dem::BlockArrays& B = sim.blocks();
-  for (std::size_t k = 0; k < B.size(); ++k) s.blocks[B.id[k]].position = {B.x[k], B.y[k]};
-  if (std::FILE* f = std::fopen(cache, "wb")) {
-    for (const dem::BlockSpec& b : s.blocks) std::fwrite(&b.position, sizeof(dem::Vec2), 1, f);
-    std::fclose(f);
-  }
-  return s;
+  return bench::settle_cached(std::move(s), cache, 500, max_steps, threads, "tiled discs");
 }
 
 void shuffle_blocks(dem::Scene& s) {

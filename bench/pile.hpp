@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/scene.hpp"
@@ -50,18 +51,12 @@ inline dem::Scene pile_scene(int n, double width_factor = 1.0, double rmin = 0.8
   return s;
 }
 
-// The pile after settling under gravity with local damping (then removed): positions of a
-// dense, nearly static packing, as the benchmark's starting state.
-inline dem::Scene settled_pile(int n, double width_factor = 1.0, int max_settle_steps = 150000,
-                               double rmin = 0.8e-3, double rmax = 1.2e-3) {
-  dem::Scene s = pile_scene(n, width_factor, rmin, rmax);
-  // Cached: settling a large pile takes longer than the benchmark itself.
-  char cache[256];
-  if (rmin == 0.8e-3 && rmax == 1.2e-3)  // the benchmark radii: the cache name they always had
-    std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g.bin", n, width_factor);
-  else
-    std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g-r%g-%g.bin", n, width_factor, rmin,
-                  rmax);
+// `s` with the positions cached in the file `cache` (16 bytes a block, in scene order), if it
+// holds them all; otherwise `s` settled under gravity with local damping 0.7, in runs of `chunk`
+// steps, until its kinetic energy is below 1e-8 J a block (at most `max_steps`), and its
+// positions saved there. The damping is not kept: the scene returned is `s` with new positions.
+inline dem::Scene settle_cached(dem::Scene s, const char* cache, int chunk, int max_steps,
+                                int threads = 0, const char* label = "discs") {
   if (std::FILE* f = std::fopen(cache, "rb")) {
     std::vector<dem::Vec2> pos(s.blocks.size());
     const bool ok = std::fread(pos.data(), sizeof(dem::Vec2), pos.size(), f) == pos.size();
@@ -74,15 +69,17 @@ inline dem::Scene settled_pile(int n, double width_factor = 1.0, int max_settle_
   dem::Scene damped = s;
   damped.settings.damping = dem::DampingKind::Local;
   damped.settings.damping_value = 0.7;
-  dem::Simulation sim(damped);
-  // Until the kinetic energy is below 1e-8 J per disc (a settled pile).
+  dem::SimulationOptions opt;
+  opt.threads = threads;
+  dem::Simulation sim(damped, opt);
+  const double n = static_cast<double>(s.blocks.size());
   int done = 0;
-  while (done < max_settle_steps && (done == 0 || sim.energy().kinetic > 1e-8 * n)) {
-    sim.run(5000);
-    done += 5000;
+  while (done < max_steps && (done == 0 || sim.energy().kinetic > 1e-8 * n)) {
+    sim.run(static_cast<std::uint64_t>(chunk));
+    done += chunk;
   }
-  std::fprintf(stderr, "settled %d discs with local damping in %d steps: KE %.3e J\n", n, done,
-               sim.energy().kinetic);
+  std::fprintf(stderr, "settled %zu %s with local damping in %d steps: KE %.3e J\n",
+               s.blocks.size(), label, done, sim.energy().kinetic);
   const dem::BlockArrays& B = sim.blocks();
   for (std::size_t k = 0; k < B.size(); ++k) s.blocks[B.id[k]].position = {B.x[k], B.y[k]};
   if (std::FILE* f = std::fopen(cache, "wb")) {
@@ -90,6 +87,21 @@ inline dem::Scene settled_pile(int n, double width_factor = 1.0, int max_settle_
     std::fclose(f);
   }
   return s;
+}
+
+// The pile after settling under gravity with local damping (then removed): positions of a
+// dense, nearly static packing, as the benchmark's starting state.
+inline dem::Scene settled_pile(int n, double width_factor = 1.0, int max_settle_steps = 150000,
+                               double rmin = 0.8e-3, double rmax = 1.2e-3) {
+  dem::Scene s = pile_scene(n, width_factor, rmin, rmax);
+  // Cached: settling a large pile takes longer than the benchmark itself.
+  char cache[256];
+  if (rmin == 0.8e-3 && rmax == 1.2e-3)  // the benchmark radii: the cache name they always had
+    std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g.bin", n, width_factor);
+  else
+    std::snprintf(cache, sizeof cache, "bench-cache-pile-%d-%g-r%g-%g.bin", n, width_factor, rmin,
+                  rmax);
+  return settle_cached(std::move(s), cache, 5000, max_settle_steps);
 }
 
 inline long peak_rss_kb() {
