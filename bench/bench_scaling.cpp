@@ -58,18 +58,16 @@ dem::Scene tiled_pile(const dem::Scene& tile, int tiles, bool translate) {
   return s;
 }
 
-// The seams are not at rest: a seam has no wall to lean on, and a mirrored seam carries no
-// friction (the two sides move alike), so the discs by it slump, at 0.1-0.2 m/s, and use up the
-// search margin 2-3 times as often as the settled tile does (the sixth and seventh sessions'
-// figures). So a tiled pile is settled the way the tile was (bench/pile.hpp: local damping 0.7
-// until the kinetic energy is below 1e-8 J a disc, then the damping removed and the velocities
-// zeroed), in 500-step chunks, at most `max_steps`, and the positions are cached beside the
-// tile's (16 bytes a disc).
+// The seams are not at rest: the discs by a seam slump, at 0.1-0.2 m/s, and used up the search
+// margin 3.4 times as often as the settled tile (2.4 times with mirrored tiles: a mirrored seam
+// has no wall to lean on, and by symmetry its contacts carry no friction). So a tiled pile is
+// settled the way the tile was (bench/pile.hpp: settle_cached), in 500-step chunks, at most
+// `max_steps` (in the cache's name), and its positions are cached beside the tile's.
 dem::Scene settle_tiled(dem::Scene s, int tiles, bool translate, int max_steps, int threads) {
   if (tiles == 1 || max_steps <= 0) return s;  // the tile is settled already
   char cache[128];
-  std::snprintf(cache, sizeof cache, "bench-cache-tiled-%d-%s.bin", tiles,
-                translate ? "translated" : "mirrored");
+  std::snprintf(cache, sizeof cache, "bench-cache-tiled-%d-%s-%d.bin", tiles,
+                translate ? "translated" : "mirrored", max_steps);
   return bench::settle_cached(std::move(s), cache, 500, max_steps, threads, "tiled discs");
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "integrate/leapfrog.hpp"
 #include "parallel.hpp"
 #include "world.hpp"
 
@@ -57,9 +58,8 @@ struct DampArrays {
 // times the synchronised velocity v = v_mid + F dt / 2m (F the total force, damping included).
 inline double damping_power(const DampArrays& A, std::size_t k, double dx, double dy, double dt_,
                             double h) {
-  const double vx = A.vx[k] + A.fx[k] * A.im[k] * h;
-  const double vy = A.vy[k] + A.fy[k] * A.im[k] * h;
-  const double om = A.om[k] + A.tq[k] * A.ii[k] * h;
+  double vx = A.vx[k], vy = A.vy[k], om = A.om[k];  // v after the half kick (leapfrog.hpp)
+  half_kick(vx, vy, om, A.fx[k], A.fy[k], A.tq[k], A.im[k], A.ii[k], h);
   return dx * vx + dy * vy + dt_ * om;
 }
 

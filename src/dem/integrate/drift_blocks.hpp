@@ -88,8 +88,8 @@ void drift_blocks(const DriftArrays a, double h, double dt, std::size_t b, std::
   }
 #endif
   for (; k < e; ++k) {
-    const double ux = a.vx[k] + a.fx[k] * a.im[k] * h, uy = a.vy[k] + a.fy[k] * a.im[k] * h;
-    const double wk = a.om[k] + a.tq[k] * a.ii[k] * h;
+    double ux = a.vx[k], uy = a.vy[k], wk = a.om[k];
+    half_kick(ux, uy, wk, a.fx[k], a.fy[k], a.tq[k], a.im[k], a.ii[k], h);  // finite: the sum's
     a.vx[k] = ux, a.vy[k] = uy, a.om[k] = wk;
     const double xk = a.x[k] + ux * dt, yk = a.y[k] + uy * dt;
     a.x[k] = xk, a.y[k] = yk, a.an[k] += wk * dt;

@@ -29,9 +29,9 @@ struct KeySpan {
 };
 
 // Writes the keys of all `parts` into `sorted`, ordered by (i, j): a counting sort on i, then each
-// i's few partners by a sorting network (2-4 of them) or insertion. O(pairs + blocks), and when the blocks are numbered in space
-// (re-ordering, or a generator's rows) the scatter writes nearly in order. `start` and `cursors`
-// are scratch kept between searches (no fresh pages to fault in).
+// i's few partners by a sorting network (2-4 of them) or insertion. O(pairs + blocks), and when the
+// blocks are numbered in space (re-ordering, or a generator's rows) the scatter writes nearly in
+// order. `start` and `cursors` are scratch kept between searches (no fresh pages to fault in).
 void sort_by_first_block(const std::vector<KeySpan>& parts, std::size_t n_blocks, int team,
                          std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& cursors,
                          std::vector<std::uint64_t>& sorted);
