@@ -1,15 +1,17 @@
-// The two-pairs-at-a-time disc kernel (contact/disc_disc_x2.hpp) gives bit for bit what the
-// scalar kernel (contact/disc_disc.hpp) gives: the pairs' history and forces, the blocks' sums,
+// The two- and four-pairs-at-a-time disc kernels (contact/disc_disc_x2.hpp, disc_disc_x4.hpp;
+// the second where the processor has AVX2) give bit for bit what the scalar kernel
+// (contact/disc_disc.hpp) gives: the pairs' history and forces, the blocks' sums,
 // the forces sent to later chunks, the energy dissipated and the contact count, for each of the
 // four kernels (dashpot or not, friction or not), on states of a cloud falling into a box
 // (lasting contacts, first touches and releases inside the step, pairs far apart), over ranges
-// of even and odd length.
+// of every length modulo 4.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 
 #include "contact/disc_disc.hpp"
 #include "contact/disc_disc_x2.hpp"
+#include "contact/disc_disc_x4.hpp"
 #include "helpers.hpp"
 #include "world.hpp"
 
@@ -30,14 +32,17 @@ struct Outcome {
   KernelEnergy energy;
 };
 
-template <bool D, bool F, bool kX2>
+// kLanes 1: the scalar kernel, 2: SSE2, 4: AVX2.
+template <bool D, bool F, int kLanes>
 Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t begin,
                    std::size_t end, std::int32_t own_end) {
   Outcome o;
   o.pairs = w.s.pairs;
   o.sums.assign(w.s.blocks.size(), BlockForce{});
   const PairScatter out{o.sums.data(), own_end, &o.foreign};
-  if constexpr (kX2)
+  if constexpr (kLanes == 4)
+    disc_disc_x4_kernel(D, F)(hot.data(), o.pairs, w.table, w.dt, begin, end, out, o.energy);
+  else if constexpr (kLanes == 2)
     disc_disc_range_x2<D, F>(hot.data(), o.pairs, w.table, w.dt, begin, end, out, o.energy);
   else
     disc_disc_range<D, F, true>(w.s.blocks, hot.data(), o.pairs, w.table, w.dt, begin, end, out,
@@ -45,32 +50,39 @@ Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t
   return o;
 }
 
+void same_outcome(const Outcome& a, const Outcome& b) {
+  CHECK(same_bits(a.pairs.active, b.pairs.active));
+  CHECK(same_bits(a.pairs.ft, b.pairs.ft));
+  CHECK(same_bits(a.pairs.fn, b.pairs.fn));
+  CHECK(same_bits(a.sums, b.sums));
+  REQUIRE(a.foreign.size() == b.foreign.size());
+  for (std::size_t k = 0; k < a.foreign.size(); ++k) {
+    const ForeignForce &x = a.foreign[k], &y = b.foreign[k];
+    CHECK((x.j == y.j && std::memcmp(&x.fx, &y.fx, 3 * sizeof(double)) == 0));
+  }
+  CHECK(std::memcmp(&a.energy.dissipated, &b.energy.dissipated, sizeof(double)) == 0);
+  CHECK(a.energy.contacts == b.energy.contacts);
+}
+
 template <bool D, bool F>
 void compare_kernels(const World& w, const std::vector<HotBlock>& hot) {
   const std::size_t np = w.s.pairs.size();
   const std::int32_t n = static_cast<std::int32_t>(w.s.blocks.size());
-  for (const std::size_t begin : {std::size_t{0}, std::size_t{1}}) {
+  const bool x4 = disc_disc_x4_kernel(D, F) != nullptr;
+  // Four starts: every range length modulo 4 (the lanes past the end of a range write nothing).
+  for (std::size_t begin = 0; begin < 4; ++begin) {
     for (const std::int32_t own_end : {n, n / 2}) {  // n / 2: half the partners are foreign
       INFO("dashpot " << D << " friction " << F << " begin " << begin << " own_end " << own_end);
-      const Outcome a = run_kernel<D, F, false>(w, hot, begin, np, own_end);
-      const Outcome b = run_kernel<D, F, true>(w, hot, begin, np, own_end);
-      CHECK(same_bits(a.pairs.active, b.pairs.active));
-      CHECK(same_bits(a.pairs.ft, b.pairs.ft));
-      CHECK(same_bits(a.pairs.fn, b.pairs.fn));
-      CHECK(same_bits(a.sums, b.sums));
-      REQUIRE(a.foreign.size() == b.foreign.size());
-      for (std::size_t k = 0; k < a.foreign.size(); ++k) {
-        const ForeignForce &x = a.foreign[k], &y = b.foreign[k];
-        CHECK((x.j == y.j && std::memcmp(&x.fx, &y.fx, 3 * sizeof(double)) == 0));
-      }
-      CHECK(std::memcmp(&a.energy.dissipated, &b.energy.dissipated, sizeof(double)) == 0);
-      CHECK(a.energy.contacts == b.energy.contacts);
+      const Outcome a = run_kernel<D, F, 1>(w, hot, begin, np, own_end);
+      same_outcome(a, run_kernel<D, F, 2>(w, hot, begin, np, own_end));
+      if (x4) same_outcome(a, run_kernel<D, F, 4>(w, hot, begin, np, own_end));
     }
   }
 }
 }  // namespace
 
-TEST_CASE("the two-lane disc kernel equals the scalar one bit for bit", "[contacts]") {
+TEST_CASE("the two- and four-lane disc kernels equal the scalar one bit for bit", "[contacts]") {
+  if (!disc_disc_x4_kernel(true, true)) WARN("no AVX2 here: the four-lane kernel is not compared");
   // 600 discs dropped in rows into a box, with damping and friction: at the sampled steps some
   // pairs touch lastingly, some touch or separate inside the step, some are far apart.
   Scene s;

@@ -8,6 +8,7 @@
 #include "block_ranges.hpp"
 #include "contact/disc_disc.hpp"
 #include "contact/disc_disc_x2.hpp"
+#include "contact/disc_disc_x4.hpp"
 #include "contact/disc_wall.hpp"
 #include "contact/effect_kernels.hpp"
 #include "contact/poly_kernels.hpp"
@@ -25,11 +26,16 @@ PairScatter begin_block_chunk(World& w, std::size_t c) {
 }
 
 namespace {
-template <bool D, bool F, bool One>
+template <bool D, bool F, bool One, int kLanes>
 void pairs_kernel(World& w, std::size_t c, KernelEnergy& en) {
   const PairScatter out = begin_block_chunk(w, c);
+  if constexpr (One && kLanes == 4) {  // four pairs at a time (contact/disc_disc_x4.hpp)
+    static const PairRange x4 = disc_disc_x4_kernel(D, F);
+    x4(w.hot.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c], w.pair_chunk[c + 1], out, en);
+    return;
+  }
 #if defined(__SSE2__)
-  if constexpr (One) {  // two pairs at a time (contact/disc_disc_x2.hpp): the same results
+  if constexpr (One && kLanes == 2) {  // two pairs at a time (contact/disc_disc_x2.hpp)
     disc_disc_range_x2<D, F>(w.hot.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c],
                              w.pair_chunk[c + 1], out, en);
     return;
@@ -38,9 +44,13 @@ void pairs_kernel(World& w, std::size_t c, KernelEnergy& en) {
   disc_disc_range<D, F, One>(w.s.blocks, w.hot.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c],
                              w.pair_chunk[c + 1], out, en);
 }
+// One material: the widest kernel this processor runs (pair_lanes); all give the same bits.
 template <bool D, bool F>
 auto pick_pairs(bool one) {
-  return one ? pairs_kernel<D, F, true> : pairs_kernel<D, F, false>;
+  if (!one) return pairs_kernel<D, F, false, 1>;
+  const int lanes = pair_lanes();
+  return lanes == 4 ? pairs_kernel<D, F, true, 4>
+                    : (lanes == 2 ? pairs_kernel<D, F, true, 2> : pairs_kernel<D, F, true, 1>);
 }
 template <bool D, bool F>
 void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {

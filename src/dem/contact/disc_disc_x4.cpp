@@ -1,0 +1,227 @@
+// The four-pair disc kernel (disc_disc_x4.hpp): disc_disc_x2.hpp's steps on AVX2 registers.
+// Each pair's partners are loaded as (x, y, vx, vy) and (spin, radius); the differences b - a of
+// the first four are taken record by record, then transposed into lanes. The per-lane results
+// go out in pair order (history, forces into the sums, the energy), as the scalar kernel writes
+// them; lanes in the window of first touch or release take the scalar law, lanes far apart
+// write nothing. Only the AVX2 instructions that round as their SSE2 and scalar forms do
+// (add, sub, mul, div, sqrt, min, max, compares, blends; no fused multiply-add).
+#include "contact/disc_disc_x4.hpp"
+
+#include <cstdlib>
+#include <cstring>
+
+#include "contact/disc_disc.hpp"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define SAND_X4 1
+#define SAND_AVX2 __attribute__((target("avx2")))
+#endif
+
+namespace dem {
+
+#if defined(SAND_X4)
+namespace {
+
+SAND_AVX2 inline __m256d blend4(__m256d mask, __m256d a, __m256d b) {  // mask ? a : b
+  return _mm256_blendv_pd(b, a, mask);
+}
+
+template <bool kDashpot, bool kFriction>
+SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, BlockPairs& P, const PairTable& table,
+                                  double dt, std::size_t begin, std::size_t end,
+                                  const PairScatter& out, KernelEnergy& e) {
+  const std::int32_t *pi = P.i.data(), *pj = P.j.data();
+  double *pft = P.ft.data(), *pfn = P.fn.data();
+  const double* pcn = P.cn.data();
+  std::uint8_t* pact = P.active.data();
+  const PairParams pp = table.table[0];
+  const PairScatter sink = out;
+  const __m256d zero = _mm256_setzero_pd(), half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);
+  const __m256d sign = _mm256_set1_pd(-0.0), vdt = _mm256_set1_pd(dt);
+  const __m256d half_dt = _mm256_set1_pd(0.5 * dt);
+  const __m256d kn = _mm256_set1_pd(pp.kn), kt = _mm256_set1_pd(pp.kt);
+  const __m256d mu = _mm256_set1_pd(pp.friction);
+  const __m256d inv_kn = _mm256_set1_pd(pp.inv_kn), inv_kt = _mm256_set1_pd(pp.inv_kt);
+  const __m256d half_kn = _mm256_set1_pd(0.5 * pp.kn), minus_half = _mm256_set1_pd(-0.5);
+  double diss = 0.0;
+  int contacts = 0;
+  for (std::size_t p = begin; p < end; p += 4) {
+    // The lanes past the end of the range repeat the first pair, marked far (they write nothing).
+    const bool full = p + 3 < end;
+    std::size_t at[4];
+    for (std::size_t l = 0; l < 4; ++l) at[l] = p + l < end ? p + l : p;
+    if (p + kPrefetchPairs + 3 < end) {  // the partners of pairs a little ahead
+      for (std::size_t l = 0; l < 4; ++l) {
+        const int jf = pj[p + kPrefetchPairs + l];
+        __builtin_prefetch(&hot[jf]), __builtin_prefetch(sink.acc + jf, 1);
+      }
+    }
+    int bi[4], bj[4];
+    for (int l = 0; l < 4; ++l) bi[l] = pi[at[l]], bj[l] = pj[at[l]];
+    // b - a of (x, y, vx, vy), record by record, then into lanes; (spin, radius) into lanes.
+    __m256d dr[4];
+    __m128d sa2[4], sb2[4];
+    for (int l = 0; l < 4; ++l) {
+      const HotBlock &a = hot[bi[l]], &b = hot[bj[l]];
+      dr[l] = _mm256_sub_pd(_mm256_loadu_pd(&b.x), _mm256_loadu_pd(&a.x));
+      sa2[l] = _mm_loadu_pd(&a.spin), sb2[l] = _mm_loadu_pd(&b.spin);
+    }
+    const __m256d t0 = _mm256_unpacklo_pd(dr[0], dr[1]), t1 = _mm256_unpackhi_pd(dr[0], dr[1]);
+    const __m256d t2 = _mm256_unpacklo_pd(dr[2], dr[3]), t3 = _mm256_unpackhi_pd(dr[2], dr[3]);
+    const __m256d dx = _mm256_permute2f128_pd(t0, t2, 0x20);
+    const __m256d dvx = _mm256_permute2f128_pd(t0, t2, 0x31);
+    const __m256d dy = _mm256_permute2f128_pd(t1, t3, 0x20);
+    const __m256d dvy = _mm256_permute2f128_pd(t1, t3, 0x31);
+    const __m256d a02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(sa2[0]), sa2[2], 1);
+    const __m256d a13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(sa2[1]), sa2[3], 1);
+    const __m256d b02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(sb2[0]), sb2[2], 1);
+    const __m256d b13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(sb2[1]), sb2[3], 1);
+    const __m256d sa = _mm256_unpacklo_pd(a02, a13), ra = _mm256_unpackhi_pd(a02, a13);
+    const __m256d sb = _mm256_unpacklo_pd(b02, b13), rb = _mm256_unpackhi_pd(b02, b13);
+    const __m256d rsum = _mm256_add_pd(ra, rb);
+    const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+    // Not touching, and not within this step's window of touching: the scalar kernel's exit.
+    const __m256d reach = _mm256_add_pd(
+        rsum, _mm256_mul_pd(half_dt, _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dvx, dvx),
+                                                                  _mm256_mul_pd(dvy, dvy)))));
+    const int far_mask = _mm256_movemask_pd(
+        _mm256_and_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rsum, rsum), _CMP_GE_OQ),
+                      _mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_GE_OQ)));
+    int far = 0;  // bit l: lane l writes nothing
+    for (int l = 0; l < 4; ++l)
+      if ((p + static_cast<std::size_t>(l) >= end) || (((far_mask >> l) & 1) && !pact[at[l]]))
+        far |= 1 << l;
+    if (far == 0xF) continue;
+    const __m256d d = _mm256_sqrt_pd(d2);
+    const __m256d apart = _mm256_cmp_pd(d, zero, _CMP_GT_OQ);  // coincident centres: (1, 0)
+    const __m256d inv = _mm256_div_pd(one, d);
+    const __m256d nx = blend4(apart, _mm256_mul_pd(dx, inv), one);
+    const __m256d ny = blend4(apart, _mm256_mul_pd(dy, inv), zero);
+    const __m256d delta = _mm256_sub_pd(rsum, d);
+    const __m256d hd = _mm256_mul_pd(half, delta);
+    const __m256d li = _mm256_sub_pd(ra, hd), lj = _mm256_sub_pd(rb, hd);
+    const __m256d vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
+    const __m256d vt = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_mul_pd(dvx, _mm256_xor_pd(ny, sign)), _mm256_mul_pd(dvy, nx)),
+        _mm256_add_pd(_mm256_mul_pd(sa, li), _mm256_mul_pd(sb, lj)));
+    __m256d cn, ft_old, fn_old;
+    if (full) {
+      cn = _mm256_loadu_pd(pcn + p), ft_old = _mm256_loadu_pd(pft + p);
+      fn_old = _mm256_loadu_pd(pfn + p);
+    } else {
+      cn = _mm256_set_pd(pcn[at[3]], pcn[at[2]], pcn[at[1]], pcn[at[0]]);
+      ft_old = _mm256_set_pd(pft[at[3]], pft[at[2]], pft[at[1]], pft[at[0]]);
+      fn_old = _mm256_set_pd(pfn[at[3]], pfn[at[2]], pfn[at[1]], pfn[at[0]]);
+    }
+    // linear_cundall: the lasting contact's force in every lane, the scalar law where a lane is
+    // in its window.
+    const __m256d h = _mm256_mul_pd(_mm256_mul_pd(half, _mm256_andnot_pd(sign, vn)), vdt);
+    __m256d fn;
+    int lasting;
+    if constexpr (kDashpot) {
+      const __m256d shifted = _mm256_sub_pd(delta, _mm256_mul_pd(_mm256_mul_pd(cn, vn), inv_kn));
+      const __m256d approaching = _mm256_cmp_pd(vn, zero, _CMP_LT_OQ);
+      lasting =
+          _mm256_movemask_pd(_mm256_cmp_pd(blend4(approaching, delta, shifted), h, _CMP_GE_OQ));
+      fn = blend4(approaching, _mm256_sub_pd(_mm256_mul_pd(kn, delta), _mm256_mul_pd(cn, vn)),
+                  _mm256_mul_pd(kn, shifted));
+    } else {
+      lasting = _mm256_movemask_pd(_mm256_cmp_pd(delta, h, _CMP_GE_OQ));
+      fn = _mm256_mul_pd(kn, delta);
+    }
+    if (const int window = ~lasting & ~far & 0xF) {
+      alignas(32) double l_delta[4], l_vn[4], l_vt[4], l_fn[4];
+      _mm256_store_pd(l_delta, delta), _mm256_store_pd(l_vn, vn), _mm256_store_pd(l_vt, vt);
+      _mm256_store_pd(l_fn, fn);
+      for (int l = 0; l < 4; ++l)
+        if ((window >> l) & 1)
+          l_fn[l] = linear_cundall<kDashpot, kFriction>(pp, pcn[at[l]], l_delta[l], l_vn[l],
+                                                        l_vt[l], pft[at[l]], dt)
+                        .fn;
+      fn = _mm256_load_pd(l_fn);
+    }
+    __m256d ft = zero;
+    if constexpr (kFriction) {
+      const __m256d trial = _mm256_sub_pd(ft_old, _mm256_mul_pd(_mm256_mul_pd(kt, vt), vdt));
+      const __m256d cap = _mm256_mul_pd(mu, fn);
+      // std::max(-cap, std::min(ft, cap)) as in disc_disc_x2.hpp: MINPD(cap, ft), MAXPD(m, -cap).
+      ft = _mm256_max_pd(_mm256_min_pd(cap, trial), _mm256_xor_pd(cap, sign));
+    }
+    const __m256d touching =
+        _mm256_or_pd(_mm256_cmp_pd(fn, zero, _CMP_GT_OQ), _mm256_cmp_pd(delta, zero, _CMP_GT_OQ));
+    fn = _mm256_and_pd(touching, fn), ft = _mm256_and_pd(touching, ft);  // released: both 0
+    // contact_dissipation, term by term in the same order.
+    const __m256d dd = _mm256_mul_pd(_mm256_xor_pd(vn, sign), vdt);
+    const __m256d d_new = _mm256_max_pd(delta, zero);
+    const __m256d d_old = _mm256_max_pd(_mm256_sub_pd(delta, dd), zero);
+    __m256d dis = _mm256_sub_pd(_mm256_mul_pd(_mm256_mul_pd(half, _mm256_add_pd(fn_old, fn)), dd),
+                                _mm256_mul_pd(half_kn, _mm256_sub_pd(_mm256_mul_pd(d_new, d_new),
+                                                                     _mm256_mul_pd(d_old, d_old))));
+    if constexpr (kFriction)
+      dis = _mm256_add_pd(
+          dis,
+          _mm256_sub_pd(
+              _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(minus_half, _mm256_add_pd(ft_old, ft)), vt),
+                            vdt),
+              _mm256_mul_pd(_mm256_mul_pd(half, _mm256_sub_pd(_mm256_mul_pd(ft, ft),
+                                                              _mm256_mul_pd(ft_old, ft_old))),
+                            inv_kt)));
+    const __m256d fx = _mm256_sub_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, ny));
+    const __m256d fy = _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, nx));
+    const __m256d ti = _mm256_mul_pd(_mm256_xor_pd(li, sign), ft);
+    const __m256d tj = _mm256_mul_pd(_mm256_xor_pd(lj, sign), ft);
+    const int touch = _mm256_movemask_pd(touching);
+    alignas(32) double r_dis[4], r_fx[4], r_fy[4], r_ti[4], r_tj[4];
+    _mm256_store_pd(r_dis, dis), _mm256_store_pd(r_fx, fx), _mm256_store_pd(r_fy, fy);
+    _mm256_store_pd(r_ti, ti), _mm256_store_pd(r_tj, tj);
+    if (far == 0) {  // the common case: all four lanes' history at once
+      _mm256_storeu_pd(pft + p, ft), _mm256_storeu_pd(pfn + p, fn);
+      for (int l = 0; l < 4; ++l) pact[p + static_cast<std::size_t>(l)] = (touch >> l) & 1;
+    } else {
+      alignas(32) double r_ft[4], r_fn[4];
+      _mm256_store_pd(r_ft, ft), _mm256_store_pd(r_fn, fn);
+      for (int l = 0; l < 4; ++l)
+        if (!((far >> l) & 1))
+          pact[at[l]] = (touch >> l) & 1, pft[at[l]] = r_ft[l], pfn[at[l]] = r_fn[l];
+    }
+    // Each lane's energy and forces, in pair order, as the scalar kernel adds them.
+    for (int l = 0; l < 4; ++l) {
+      if ((far >> l) & 1) continue;
+      diss += r_dis[l];
+      if (!((touch >> l) & 1)) continue;
+      ++contacts;
+      sink.add(bi[l], bj[l], r_fx[l], r_fy[l], r_ti[l], r_tj[l]);
+    }
+  }
+  e.dissipated += diss;
+  e.contacts += contacts;
+}
+
+}  // namespace
+
+PairRange disc_disc_x4_kernel(bool dashpot, bool friction) {
+  if (!__builtin_cpu_supports("avx2")) return nullptr;
+  if (dashpot) return friction ? disc_disc_range_x4<true, true> : disc_disc_range_x4<true, false>;
+  return friction ? disc_disc_range_x4<false, true> : disc_disc_range_x4<false, false>;
+}
+#else
+PairRange disc_disc_x4_kernel(bool, bool) {
+  return nullptr;
+}
+#endif
+
+int pair_lanes() {
+  int widest = 1;
+#if defined(__SSE2__)
+  widest = 2;
+#endif
+  if (disc_disc_x4_kernel(true, true)) widest = 4;
+  if (const char* env = std::getenv("SAND_SIMD")) {
+    if (std::strcmp(env, "scalar") == 0) return 1;
+    if (std::strcmp(env, "sse2") == 0) return widest < 2 ? widest : 2;
+  }
+  return widest;
+}
+
+}  // namespace dem
