@@ -1,9 +1,13 @@
 // Determinism: the same scene gives bit-identical states (a state hash), whatever the number
-// of threads, the search margin or the search method.
+// of threads, the search margin, the search method or the width of the pair kernel.
 #include <omp.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdlib>
+#include <string>
 
+#include "contact/disc_disc_x4.hpp"
 #include "helpers.hpp"
 
 using namespace dem;
@@ -124,5 +128,25 @@ TEST_CASE("bit-identical with 1 and 2 threads where the loops really run in para
     // per-block loops' ranges (block_ranges.hpp) with an odd count.
     check_same(tallies_after(s, 3, 150), one);
   }
+  omp_set_num_threads(1);
+}
+
+TEST_CASE("the scalar, two-lane and four-lane pair kernels give the same run", "[determinism]") {
+  // SAND_SIMD lowers the widest pair kernel the contact stage picks (contact/disc_disc_x4.hpp);
+  // on a processor without AVX2 the first two runs take the same kernel.
+  const Scene s = big_pile(false);
+  const int widest = pair_lanes();
+  INFO("widest pair kernel here: " << widest << " lanes");
+  const Tallies wide = tallies_after(s, 1, 150);
+  REQUIRE(wide.searches > 1);
+  for (const char* lanes : {"sse2", "scalar"}) {
+    INFO("SAND_SIMD=" << lanes);
+    REQUIRE(setenv("SAND_SIMD", lanes, 1) == 0);
+    REQUIRE(pair_lanes() == (std::string(lanes) == "scalar" ? 1 : std::min(widest, 2)));
+    check_same(tallies_after(s, 1, 150), wide);
+    check_same(tallies_after(s, 2, 150), wide);
+  }
+  unsetenv("SAND_SIMD");
+  CHECK(pair_lanes() == widest);
   omp_set_num_threads(1);
 }
