@@ -53,7 +53,7 @@ TEST_CASE("with friction, dashpots and gravity the energy balance holds", "[ener
   sim.run(60000);  // the discs fall, collide and settle
   const Energy e = sim.energy();
   INFO("kinetic " << e.kinetic << " dissipated " << e.dissipated << " total " << e.total());
-  CHECK(e.kinetic < 1e-4 * e.dissipated);                      // settled
-  CHECK(e.dissipated > 0.9 * (e0.potential - e.potential));    // the fall's energy went somewhere
+  CHECK(e.kinetic < 1e-4 * e.dissipated);                    // settled
+  CHECK(e.dissipated > 0.9 * (e0.potential - e.potential));  // the fall's energy went somewhere
   CHECK(std::abs(e.total() - e0.total()) < 1e-3 * e.dissipated);
 }

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "engine threads (0: OpenMP's default)")
       ->check(sand::cli::whole_number(0, 4096));
   app.add_flag("--quiet,-q", o.quiet, "no progress bar and no summary");
-  app.add_flag("--plots", o.plots, "also write PNG plots of the scene's probes into the output folder");
+  app.add_flag("--plots", o.plots,
+               "also write PNG plots of the scene's probes into the output folder");
   app.add_option("--checkpoint-every", o.checkpoint_every,
                  "steps between checkpoints, written atomically to OUT/checkpoint.sandck (the "
                  "previous one stays valid until the new one is complete)")

@@ -16,12 +16,12 @@ struct CliOptions {
   bool has_time = false;
   double time = 0.0;  // s, --time
   bool has_steps = false;
-  std::uint64_t steps = 0;  // --steps
-  std::string out = "out";  // --out
-  int every = 100;          // --every: steps between frames
-  int threads = 0;          // --threads (0: OpenMP's default)
-  bool quiet = false;       // --quiet
-  bool plots = false;       // --plots: PNG plots of the probes into --out
+  std::uint64_t steps = 0;             // --steps
+  std::string out = "out";             // --out
+  int every = 100;                     // --every: steps between frames
+  int threads = 0;                     // --threads (0: OpenMP's default)
+  bool quiet = false;                  // --quiet
+  bool plots = false;                  // --plots: PNG plots of the probes into --out
   std::uint64_t checkpoint_every = 0;  // --checkpoint-every: steps between checkpoints (0: none)
   std::string restart;                 // --restart: the checkpoint to continue
 };

@@ -83,8 +83,9 @@ struct Probe : QObject {
           std::lock_guard<std::mutex> lock(m);
           posted.push_back(clock.nsecsElapsed());
         }
-        QCoreApplication::postEvent(view, new QWheelEvent(c, c, QPoint(), QPoint(0, in ? 24 : -24), Qt::NoButton,
-                                                          Qt::NoModifier, Qt::NoScrollPhase, false));
+        QCoreApplication::postEvent(
+            view, new QWheelEvent(c, c, QPoint(), QPoint(0, in ? 24 : -24), Qt::NoButton,
+                                  Qt::NoModifier, Qt::NoScrollPhase, false));
         in = !in;
       }
     });
@@ -155,40 +156,49 @@ int run_view_benchmark(const BenchOptions& opt) {
       if (opt.zoom) {  // the discs' bounding box fills the view
         dem::Box b{{f->x[0], f->y[0]}, {f->x[0], f->y[0]}};
         for (std::size_t k = 0; k < f->size(); ++k) {
-          b.lo.x = std::min(b.lo.x, f->x[k] - f->radius[k]), b.hi.x = std::max(b.hi.x, f->x[k] + f->radius[k]);
-          b.lo.y = std::min(b.lo.y, f->y[k] - f->radius[k]), b.hi.y = std::max(b.hi.y, f->y[k] + f->radius[k]);
+          b.lo.x = std::min(b.lo.x, f->x[k] - f->radius[k]),
+          b.hi.x = std::max(b.hi.x, f->x[k] + f->radius[k]);
+          b.lo.y = std::min(b.lo.y, f->y[k] - f->radius[k]),
+          b.hi.y = std::max(b.hi.y, f->y[k] + f->radius[k]);
         }
         Camera c = view->camera();
         c.fit(b, 0.01);
         view->setCamera(c);
       }
       since_start.start();
-      paints0 = view->paints(), frames0 = view->framesShown(), steps0 = f->step, render0 = view->totalRenderMs();
+      paints0 = view->paints(), frames0 = view->framesShown(), steps0 = f->step,
+      render0 = view->totalRenderMs();
       return;
     }
     const double t = since_start.elapsed() * 1e-3;
     fps.push_back(view->fps());
-    std::printf("t=%5.1f s  view %dx%d  %5.1f fps  render %5.1f ms  engine step %llu (%.0f steps/s)  sim t=%.4f s  "
-                "frames shown %llu  contacts %d\n",
-                t, view->width(), view->height(), view->fps(), view->lastRenderMs(),
-                static_cast<unsigned long long>(f->step), f->steps_per_second, f->time,
-                static_cast<unsigned long long>(view->framesShown() - frames0), f->contact_count);
+    std::printf(
+        "t=%5.1f s  view %dx%d  %5.1f fps  render %5.1f ms  engine step %llu (%.0f steps/s)  sim "
+        "t=%.4f s  "
+        "frames shown %llu  contacts %d\n",
+        t, view->width(), view->height(), view->fps(), view->lastRenderMs(),
+        static_cast<unsigned long long>(f->step), f->steps_per_second, f->time,
+        static_cast<unsigned long long>(view->framesShown() - frames0), f->contact_count);
     std::fflush(stdout);
     if (t < opt.seconds) return;
     report.stop();
     probe.active = false;
     const double paints = static_cast<double>(view->paints() - paints0);
     const double mean_fps = paints / t;
-    const double min_fps = fps.size() > 1 ? *std::min_element(fps.begin() + 1, fps.end()) : mean_fps;
-    std::printf("bench-view summary: discs=%d path=%s window=%s%s view=%dx%d disc_radius_px=%.2f seconds=%.1f fps_mean=%.1f "
-                "fps_min=%.1f render_ms_mean=%.2f input_latency_ms_mean=%.1f input_latency_ms_max=%.1f "
-                "engine_steps=%llu engine_steps_per_s=%.0f frames_shown=%llu\n",
-                opt.discs, "qpainter", opt.bare ? "bare" : "main", opt.zoom ? "+zoom" : "", view->width(), view->height(),
-                f->radius.empty() ? 0.0 : f->radius[0] * view->camera().scale, t, mean_fps,
-                min_fps, paints > 0 ? (view->totalRenderMs() - render0) / paints : 0.0,
-                probe.count ? probe.sum_ms / probe.count : 0.0, probe.max_ms,
-                static_cast<unsigned long long>(f->step - steps0), static_cast<double>(f->step - steps0) / t,
-                static_cast<unsigned long long>(view->framesShown() - frames0));
+    const double min_fps =
+        fps.size() > 1 ? *std::min_element(fps.begin() + 1, fps.end()) : mean_fps;
+    std::printf(
+        "bench-view summary: discs=%d path=%s window=%s%s view=%dx%d disc_radius_px=%.2f "
+        "seconds=%.1f fps_mean=%.1f "
+        "fps_min=%.1f render_ms_mean=%.2f input_latency_ms_mean=%.1f input_latency_ms_max=%.1f "
+        "engine_steps=%llu engine_steps_per_s=%.0f frames_shown=%llu\n",
+        opt.discs, "qpainter", opt.bare ? "bare" : "main", opt.zoom ? "+zoom" : "", view->width(),
+        view->height(), f->radius.empty() ? 0.0 : f->radius[0] * view->camera().scale, t, mean_fps,
+        min_fps, paints > 0 ? (view->totalRenderMs() - render0) / paints : 0.0,
+        probe.count ? probe.sum_ms / probe.count : 0.0, probe.max_ms,
+        static_cast<unsigned long long>(f->step - steps0),
+        static_cast<double>(f->step - steps0) / t,
+        static_cast<unsigned long long>(view->framesShown() - frames0));
     std::fflush(stdout);
     if (opt.quit) QCoreApplication::quit();
   });

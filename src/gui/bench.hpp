@@ -17,12 +17,12 @@ std::shared_ptr<dem::Scene> debris_scene(int discs, double gate_time = 0.02);
 
 struct BenchOptions {
   int discs = 40000;
-  double seconds = 10.0;   // of measurement, after the first frame
-  bool bare = false;       // the view alone at 1280x900 (else the whole main window)
-  int threads = 1;         // engine threads
-  DrawOptions draw;        // what is drawn
-  bool quit = true;        // quit after `seconds` (else keep the window for a screenshot)
-  bool zoom = false;       // fit the view to the discs (a few pixels each), not the whole scene
+  double seconds = 10.0;  // of measurement, after the first frame
+  bool bare = false;      // the view alone at 1280x900 (else the whole main window)
+  int threads = 1;        // engine threads
+  DrawOptions draw;       // what is drawn
+  bool quit = true;       // quit after `seconds` (else keep the window for a screenshot)
+  bool zoom = false;      // fit the view to the discs (a few pixels each), not the whole scene
 };
 
 // Runs the benchmark in the current QApplication; prints per-second and summary lines.

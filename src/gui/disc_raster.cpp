@@ -8,8 +8,8 @@ namespace sand::gui {
 
 namespace {
 
-constexpr int kRadiusSteps = 16;   // mask radii in 1/16 px
-constexpr int kOffsetSteps = 4;    // mask centres in 1/4 px
+constexpr int kRadiusSteps = 16;  // mask radii in 1/16 px
+constexpr int kOffsetSteps = 4;   // mask centres in 1/4 px
 constexpr double kMaskMaxRadius = 12.0;
 
 // dst*(256-a) + src*a, per channel, a in [0, 256]; the result is opaque.
@@ -19,7 +19,9 @@ inline std::uint32_t blend(std::uint32_t dst, std::uint32_t src, std::uint32_t a
   const std::uint32_t g = (((src & 0x00ff00u) * a + (dst & 0x00ff00u) * na) >> 8) & 0x00ff00u;
   return 0xff000000u | rb | g;
 }
-inline std::uint32_t alpha(double c) { return static_cast<std::uint32_t>(std::clamp(c, 0.0, 1.0) * 256.0); }
+inline std::uint32_t alpha(double c) {
+  return static_cast<std::uint32_t>(std::clamp(c, 0.0, 1.0) * 256.0);
+}
 
 // The exact coverage of a disc, pixel by pixel, in a box of W x H pixels. Calls
 // span(j, i0, i1) for runs of pure fill and edge(i, j, cov, ring) for the others, where cov is
@@ -46,8 +48,10 @@ void rasterise(double cx, double cy, double r, int W, int H, Span&& span, Edge&&
     }
     auto one = [&](int i) {
       const double dx = i + 0.5 - cx, d = std::sqrt(dx * dx + dy2);
-      if (d <= r - 0.5) edge(i, j, 256u, ring > 0.0 ? alpha(d - ri) : 0u);
-      else if (const std::uint32_t c = alpha(r + 0.5 - d)) edge(i, j, c, ring > 0.0 ? 256u : 0u);
+      if (d <= r - 0.5)
+        edge(i, j, 256u, ring > 0.0 ? alpha(d - ri) : 0u);
+      else if (const std::uint32_t c = alpha(r + 0.5 - d))
+        edge(i, j, c, ring > 0.0 ? 256u : 0u);
     };
     const int left_end = std::min(f0 - 1, i1);
     for (int i = i0; i <= left_end; ++i) one(i);
@@ -61,8 +65,14 @@ void rasterise(double cx, double cy, double r, int W, int H, Span&& span, Edge&&
 // A disc's pixels relative to the pixel holding its centre: per row a run of pure fill and a
 // list of edge pixels.
 struct DiscCanvas::Mask {
-  struct Row { int dj, f0, f1; std::uint32_t e0, e1; };  // fill run [f0, f1] (f0 > f1: none)
-  struct Edge { int di; std::uint32_t cov, ring; };
+  struct Row {
+    int dj, f0, f1;
+    std::uint32_t e0, e1;
+  };  // fill run [f0, f1] (f0 > f1: none)
+  struct Edge {
+    int di;
+    std::uint32_t cov, ring;
+  };
   std::vector<Row> rows;
   std::vector<Edge> edges;
 };
@@ -77,8 +87,10 @@ std::vector<std::unique_ptr<DiscCanvas::Mask>>& mask_cache() {
 }  // namespace
 
 DiscCanvas::DiscCanvas(QImage& img)
-    : bits_(reinterpret_cast<std::uint32_t*>(img.bits())), stride_(img.bytesPerLine() / 4),
-      w_(img.width()), h_(img.height()) {}
+    : bits_(reinterpret_cast<std::uint32_t*>(img.bits())),
+      stride_(img.bytesPerLine() / 4),
+      w_(img.width()),
+      h_(img.height()) {}
 
 DiscCanvas::~DiscCanvas() = default;
 
@@ -97,16 +109,17 @@ const DiscCanvas::Mask& DiscCanvas::mask(int rq, int fx, int fy) {
     }
     return m.rows.back();
   };
-  rasterise(cx, cy, r, 2 * half + 1, 2 * half + 1,
-            [&](int j, int i0, int i1) {
-              Mask::Row& row = row_of(j - half);
-              row.f0 = i0 - half, row.f1 = i1 - half;
-            },
-            [&](int i, int j, std::uint32_t cov, std::uint32_t ring) {
-              Mask::Row& row = row_of(j - half);
-              m.edges.push_back({i - half, cov, ring});
-              row.e1 = static_cast<std::uint32_t>(m.edges.size());
-            });
+  rasterise(
+      cx, cy, r, 2 * half + 1, 2 * half + 1,
+      [&](int j, int i0, int i1) {
+        Mask::Row& row = row_of(j - half);
+        row.f0 = i0 - half, row.f1 = i1 - half;
+      },
+      [&](int i, int j, std::uint32_t cov, std::uint32_t ring) {
+        Mask::Row& row = row_of(j - half);
+        m.edges.push_back({i - half, cov, ring});
+        row.e1 = static_cast<std::uint32_t>(m.edges.size());
+      });
   return m;
 }
 
@@ -135,23 +148,26 @@ void DiscCanvas::fill_disc(double cx, double cy, double r, QRgb fill, QRgb outli
       const Mask::Edge& px = m.edges[e];
       const int i = ci + px.di;
       if (i < 0 || i >= w_) continue;
-      const std::uint32_t colour = px.ring == 0 ? fill : px.ring == 256 ? ring_colour : blend(fill, outline, px.ring);
+      const std::uint32_t colour = px.ring == 0     ? fill
+                                   : px.ring == 256 ? ring_colour
+                                                    : blend(fill, outline, px.ring);
       line[i] = px.cov == 256 ? colour : blend(line[i], colour, px.cov);
     }
   }
 }
 
 void DiscCanvas::exact(double cx, double cy, double r, QRgb fill, QRgb outline) {
-  rasterise(cx, cy, r, w_, h_,
-            [&](int j, int i0, int i1) {
-              std::uint32_t* line = bits_ + j * stride_;
-              for (int i = i0; i <= i1; ++i) line[i] = fill;
-            },
-            [&](int i, int j, std::uint32_t cov, std::uint32_t ring) {
-              std::uint32_t& p = bits_[j * stride_ + i];
-              const std::uint32_t colour = ring ? blend(fill, outline, ring) : fill;
-              p = cov == 256 ? colour : blend(p, colour, cov);
-            });
+  rasterise(
+      cx, cy, r, w_, h_,
+      [&](int j, int i0, int i1) {
+        std::uint32_t* line = bits_ + j * stride_;
+        for (int i = i0; i <= i1; ++i) line[i] = fill;
+      },
+      [&](int i, int j, std::uint32_t cov, std::uint32_t ring) {
+        std::uint32_t& p = bits_[j * stride_ + i];
+        const std::uint32_t colour = ring ? blend(fill, outline, ring) : fill;
+        p = cov == 256 ? colour : blend(p, colour, cov);
+      });
 }
 
 }  // namespace sand::gui

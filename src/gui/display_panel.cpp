@@ -36,7 +36,8 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   displacements_ = box(tr("Displacement since start"));
   resultants_ = box(tr("Resultant force at centroids"));
   legend_ = box(tr("Legend and scale bar"));
-  for (QCheckBox* b : {walls_, blocks_, orientation_, links_, chains_, velocities_, displacements_, resultants_, legend_})
+  for (QCheckBox* b : {walls_, blocks_, orientation_, links_, chains_, velocities_, displacements_,
+                       resultants_, legend_})
     top->addWidget(b);
   top->addStretch(1);
   auto changed = [this] {
@@ -52,13 +53,18 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   setOptions(DrawOptions{});
 }
 
-QCheckBox* DisplayPanel::box(const QString& text) { return new QCheckBox(text, this); }
+QCheckBox* DisplayPanel::box(const QString& text) {
+  return new QCheckBox(text, this);
+}
 
 void DisplayPanel::setOptions(const DrawOptions& o) {
   quiet_ = true;
-  walls_->setChecked(o.walls), blocks_->setChecked(o.blocks), orientation_->setChecked(o.orientation);
-  links_->setChecked(o.links), chains_->setChecked(o.force_chains), velocities_->setChecked(o.velocities);
-  displacements_->setChecked(o.displacements), resultants_->setChecked(o.resultants), legend_->setChecked(o.legend);
+  walls_->setChecked(o.walls), blocks_->setChecked(o.blocks),
+      orientation_->setChecked(o.orientation);
+  links_->setChecked(o.links), chains_->setChecked(o.force_chains),
+      velocities_->setChecked(o.velocities);
+  displacements_->setChecked(o.displacements), resultants_->setChecked(o.resultants),
+      legend_->setChecked(o.legend);
   colour_->setCurrentIndex(static_cast<int>(o.colour));
   bands_->setValue(o.strata_bands);
   bands_->setEnabled(o.colour == ColourMode::Strata);
@@ -67,9 +73,12 @@ void DisplayPanel::setOptions(const DrawOptions& o) {
 
 DrawOptions DisplayPanel::options() const {
   DrawOptions o;
-  o.walls = walls_->isChecked(), o.blocks = blocks_->isChecked(), o.orientation = orientation_->isChecked();
-  o.links = links_->isChecked(), o.force_chains = chains_->isChecked(), o.velocities = velocities_->isChecked();
-  o.displacements = displacements_->isChecked(), o.resultants = resultants_->isChecked(), o.legend = legend_->isChecked();
+  o.walls = walls_->isChecked(), o.blocks = blocks_->isChecked(),
+  o.orientation = orientation_->isChecked();
+  o.links = links_->isChecked(), o.force_chains = chains_->isChecked(),
+  o.velocities = velocities_->isChecked();
+  o.displacements = displacements_->isChecked(), o.resultants = resultants_->isChecked(),
+  o.legend = legend_->isChecked();
   o.colour = static_cast<ColourMode>(colour_->currentIndex());
   o.strata_bands = bands_->value();
   return o;
@@ -81,6 +90,8 @@ void DisplayPanel::setInterval(int k) {
   quiet_ = false;
 }
 
-int DisplayPanel::interval() const { return interval_->value(); }
+int DisplayPanel::interval() const {
+  return interval_->value();
+}
 
 }  // namespace sand::gui

@@ -25,7 +25,8 @@ class DisplayPanel : public QWidget {
 
  private:
   QCheckBox* box(const QString& text);
-  QCheckBox *walls_, *blocks_, *orientation_, *links_, *chains_, *velocities_, *displacements_, *resultants_, *legend_;
+  QCheckBox *walls_, *blocks_, *orientation_, *links_, *chains_, *velocities_, *displacements_,
+      *resultants_, *legend_;
   QComboBox* colour_;
   QSpinBox* bands_;
   QSpinBox* interval_;

@@ -21,14 +21,14 @@ struct DrawOptions {
   bool resultants = false;     // resultant force arrow at each centroid
   bool legend = true;
   ColourMode colour = ColourMode::Speed;
-  int strata_bands = 8;        // stratigraphy: horizontal bands by initial height y0
-  int link_budget = 60000;     // at most this many links drawn (thinned beyond it)
+  int strata_bands = 8;     // stratigraphy: horizontal bands by initial height y0
+  int link_budget = 60000;  // at most this many links drawn (thinned beyond it)
 };
 
 struct Overlay {
-  int tracked = -1;            // block id whose path is drawn
-  std::vector<dem::Vec2> path; // m, the tracked block's positions
-  int highlighted = -1;        // block id marked as the cause of an instability
+  int tracked = -1;             // block id whose path is drawn
+  std::vector<dem::Vec2> path;  // m, the tracked block's positions
+  int highlighted = -1;         // block id marked as the cause of an instability
   int selected_block = -1;
   int selected_wall = -1;
 };

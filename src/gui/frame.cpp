@@ -1,18 +1,18 @@
 // Capturing frames: copies of the block arrays, contacts as links, alive walls, run figures.
 #include "frame.hpp"
 
-#include "geometry/polygon.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "geometry/polygon.hpp"
 #include "probe_values.hpp"
 
 namespace sand::gui {
 
 int Frame::index_of(int block_id) const {
-  if (block_id >= 0 && block_id < static_cast<int>(id.size()) && id[block_id] == block_id) return block_id;
+  if (block_id >= 0 && block_id < static_cast<int>(id.size()) && id[block_id] == block_id)
+    return block_id;
   const auto it = std::find(id.begin(), id.end(), block_id);
   return it == id.end() ? -1 : static_cast<int>(it - id.begin());
 }
@@ -31,7 +31,8 @@ std::shared_ptr<const PolygonShapes> polygon_shapes(const dem::Scene& scene) {
     const dem::BlockSpec& b = scene.blocks[k];
     dem::ConvexPolygon poly;
     std::string why;
-    if (b.kind != dem::BlockKind::Polygon || !dem::make_convex_polygon(b.vertices, b.angle, poly, why))
+    if (b.kind != dem::BlockKind::Polygon ||
+        !dem::make_convex_polygon(b.vertices, b.angle, poly, why))
       continue;
     (*shapes)[k] = std::move(poly.local);  // the body frame the engine would build
     any = true;

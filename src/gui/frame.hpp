@@ -38,19 +38,19 @@ struct Frame {
   std::string title;               // the scene's name
 
   // The run.
-  double time = 0.0;               // s
+  double time = 0.0;  // s
   std::uint64_t step = 0;
-  double dt = 0.0;                 // s
-  double critical_dt = 0.0;        // s, at build
-  double current_critical_dt = 0.0;// s, from the contacts at the last search
-  double steps_per_second = 0.0;   // engine throughput (wall clock)
-  double publish_seconds = 0.0;    // s, worker time spent building frames so far
+  double dt = 0.0;                   // s
+  double critical_dt = 0.0;          // s, at build
+  double current_critical_dt = 0.0;  // s, from the contacts at the last search
+  double steps_per_second = 0.0;     // engine throughput (wall clock)
+  double publish_seconds = 0.0;      // s, worker time spent building frames so far
   bool running = false;
   int contact_count = 0;
   double max_overlap_ratio = 0.0;
   dem::Energy energy;
   std::vector<dem::StageProfile> profile;
-  dem::CostTable cost;             // expected cost and error per accuracy knob (the study)
+  dem::CostTable cost;  // expected cost and error per accuracy knob (the study)
 
   // Blocks, by index (ids in `id`).
   std::vector<double> x, y, angle, radius, vx, vy, x0, y0, fx, fy;
@@ -61,9 +61,9 @@ struct Frame {
   std::vector<std::string> material_names;
 
   std::vector<Link> links;
-  double max_fn = 0.0;             // N
-  std::vector<WallLine> walls;     // alive walls only
-  dem::Box bounds;                 // m, blocks and walls
+  double max_fn = 0.0;                        // N
+  std::vector<WallLine> walls;                // alive walls only
+  dem::Box bounds;                            // m, blocks and walls
   std::shared_ptr<const ProbeValues> probes;  // the probes now (probe_values.hpp)
 
   std::size_t size() const { return x.size(); }

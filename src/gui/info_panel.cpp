@@ -14,8 +14,12 @@
 namespace sand::gui {
 
 namespace {
-QString num(double v, int digits = 4) { return QString::number(v, 'g', digits); }
-QString joules(double v) { return QString::number(v, 'g', 4) + QStringLiteral(" J"); }
+QString num(double v, int digits = 4) {
+  return QString::number(v, 'g', digits);
+}
+QString joules(double v) {
+  return QString::number(v, 'g', 4) + QStringLiteral(" J");
+}
 }  // namespace
 
 InfoPanel::InfoPanel(QWidget* parent) : QWidget(parent) {
@@ -23,17 +27,20 @@ InfoPanel::InfoPanel(QWidget* parent) : QWidget(parent) {
   auto* top = new QVBoxLayout(this);
   banner_ = new QLabel(this);
   banner_->setWordWrap(true);
-  banner_->setStyleSheet(QStringLiteral("QLabel { background: #c62828; color: white; padding: 6px; }"));
+  banner_->setStyleSheet(
+      QStringLiteral("QLabel { background: #c62828; color: white; padding: 6px; }"));
   banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   banner_->hide();
   top->addWidget(banner_);
   auto* box = new QGroupBox(tr("Run"), this);
   form_ = new QFormLayout(box);
   top->addWidget(box);
-  time_ = add(tr("time")), step_ = add(tr("step")), dt_ = add(tr("dt")), ratio_ = add(tr("dt / critical"));
+  time_ = add(tr("time")), step_ = add(tr("step")), dt_ = add(tr("dt")),
+  ratio_ = add(tr("dt / critical"));
   rate_ = add(tr("steps/s")), blocks_ = add(tr("blocks")), contacts_ = add(tr("contacts"));
   overlap_ = add(tr("max overlap / r"));
-  kinetic_ = add(tr("kinetic")), potential_ = add(tr("potential change")), strain_ = add(tr("strain"));
+  kinetic_ = add(tr("kinetic")), potential_ = add(tr("potential change")),
+  strain_ = add(tr("strain"));
   dissipated_ = add(tr("dissipated")), balance_ = add(tr("balance error"));
   auto* cost = new QGroupBox(tr("Cost of a step"), this);
   cost_ = new QVBoxLayout(cost);
@@ -68,7 +75,9 @@ void InfoPanel::showUnstable(const QString& message) {
   banner_->show();
 }
 
-void InfoPanel::clearUnstable() { banner_->hide(); }
+void InfoPanel::clearUnstable() {
+  banner_->hide();
+}
 
 void InfoPanel::showFrame(const Frame& f, int tracked) {
   if (f.scene_serial != scene_ || f.step == 0) {
@@ -81,7 +90,9 @@ void InfoPanel::showFrame(const Frame& f, int tracked) {
   dt_->setText(num(f.dt, 3) + QStringLiteral(" s"));
   ratio_->setText(QStringLiteral("%1 (now %2)")
                       .arg(num(f.dt / f.critical_dt, 3))
-                      .arg(std::isfinite(f.current_critical_dt) ? num(f.dt / f.current_critical_dt, 3) : QStringLiteral("-")));
+                      .arg(std::isfinite(f.current_critical_dt)
+                               ? num(f.dt / f.current_critical_dt, 3)
+                               : QStringLiteral("-")));
   rate_->setText(f.running ? QString::number(f.steps_per_second, 'f', 0) : tr("paused"));
   blocks_->setText(QString::number(f.size()));
   contacts_->setText(QString::number(f.contact_count));
@@ -133,7 +144,8 @@ void InfoPanel::showFrame(const Frame& f, int tracked) {
   } else {
     track_id_->setText(QString::number(tracked));
     track_pos_->setText(QStringLiteral("%1, %2").arg(num(f.x[k], 6), num(f.y[k], 6)));
-    track_vel_->setText(QStringLiteral("%1, %2  |v| = %3").arg(num(f.vx[k]), num(f.vy[k]), num(std::hypot(f.vx[k], f.vy[k]))));
+    track_vel_->setText(QStringLiteral("%1, %2  |v| = %3")
+                            .arg(num(f.vx[k]), num(f.vy[k]), num(std::hypot(f.vx[k], f.vy[k]))));
   }
 }
 
@@ -146,7 +158,8 @@ QString InfoPanel::text() const {
   }
   for (const auto& [name, bar] : bars_) out += bar->text() + QLatin1Char('\n');
   out += accuracy_text_;
-  out += QStringLiteral("tracked: %1 %2 %3\n").arg(track_id_->text(), track_pos_->text(), track_vel_->text());
+  out += QStringLiteral("tracked: %1 %2 %3\n")
+             .arg(track_id_->text(), track_pos_->text(), track_vel_->text());
   return out;
 }
 

@@ -66,7 +66,8 @@ MainWindow::MainWindow(WorkerOptions opt, QWidget* parent)
 
   connect(session_, &Session::opened, this, [this](const QString& title, int blocks, int walls) {
     setWindowTitle(QStringLiteral("%1 — sand").arg(title));
-    statusBar()->showMessage(tr("Opened %1: %2 blocks, %3 walls").arg(title).arg(blocks).arg(walls), 5000);
+    statusBar()->showMessage(tr("Opened %1: %2 blocks, %3 walls").arg(title).arg(blocks).arg(walls),
+                             5000);
     if (!pending_path_.isEmpty()) addRecent(pending_path_);
     pending_path_.clear();
     info_->clearUnstable();
@@ -78,18 +79,21 @@ MainWindow::MainWindow(WorkerOptions opt, QWidget* parent)
   connect(session_, &Session::failed, this, &MainWindow::warn);
   connect(session_, &Session::runningChanged, this, &MainWindow::onRunning);
   connect(session_, &Session::unstable, this, &MainWindow::onUnstable);
-  connect(session_, &Session::scriptOutput, this, [this](const QString& line) {
-    statusBar()->showMessage(line, 5000);
-  });
+  connect(session_, &Session::scriptOutput, this,
+          [this](const QString& line) { statusBar()->showMessage(line, 5000); });
   connect(view_, &SceneView::frameArrived, this, &MainWindow::onFrame);
-  connect(view_, &SceneView::trackRequested, this, [this](int id) { tracked_ = id, panel_serial_ = 0; });
+  connect(view_, &SceneView::trackRequested, this,
+          [this](int id) { tracked_ = id, panel_serial_ = 0; });
   connect(view_, &SceneView::deleteBlockRequested, session_, &Session::removeBlock);
   connect(view_, &SceneView::deleteWallRequested, session_, &Session::removeWall);
   connect(view_, &SceneView::selectionChanged, this, [this](int b, int w) {
     selected_block_ = b, selected_wall_ = w;
     delete_->setEnabled(b >= 0 || w >= 0);
-    if (b >= 0) statusBar()->showMessage(tr("Block %1 selected and tracked (Delete removes it)").arg(b), 4000);
-    else if (w >= 0) statusBar()->showMessage(tr("Wall %1 selected (Delete removes it)").arg(w), 4000);
+    if (b >= 0)
+      statusBar()->showMessage(tr("Block %1 selected and tracked (Delete removes it)").arg(b),
+                               4000);
+    else if (w >= 0)
+      statusBar()->showMessage(tr("Wall %1 selected (Delete removes it)").arg(w), 4000);
   });
   connect(view_, &SceneView::cursorMoved, this, [this](double x, double y) {
     cursor_label_->setText(QStringLiteral("x %1  y %2 m").arg(x, 0, 'g', 5).arg(y, 0, 'g', 5));
@@ -104,7 +108,7 @@ MainWindow::MainWindow(WorkerOptions opt, QWidget* parent)
 MainWindow::~MainWindow() = default;
 
 void MainWindow::createDocks() {
-  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);  // side panels full height,
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);    // side panels full height,
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);  // the plot under the view
   info_ = new InfoPanel;
   auto* scroll = new QScrollArea;
@@ -124,7 +128,8 @@ void MainWindow::createDocks() {
   cv->setMinimumHeight(230);
   plot_dock_ = dock(this, tr("Energy"), QStringLiteral("plot-dock"), cv, Qt::BottomDockWidgetArea);
   probes_ = new ProbeDock;
-  tabifyDockWidget(plot_dock_, dock(this, tr("Probes"), QStringLiteral("probe-dock"), probes_, Qt::BottomDockWidgetArea));
+  tabifyDockWidget(plot_dock_, dock(this, tr("Probes"), QStringLiteral("probe-dock"), probes_,
+                                    Qt::BottomDockWidgetArea));
   plot_dock_->raise();
   connect(display_, &DisplayPanel::optionsChanged, view_, &SceneView::setOptions);
   connect(display_, &DisplayPanel::intervalChanged, session_, &Session::setDisplayInterval);
@@ -133,19 +138,23 @@ void MainWindow::createDocks() {
 void MainWindow::createActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->setObjectName(QStringLiteral("menu-file"));
-  QAction* open = file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::chooseFile);
+  QAction* open =
+      file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::chooseFile);
   recent_menu_ = file->addMenu(tr("Open &recent"));
   file->addSeparator();
-  QAction* png = file->addAction(tr("Export view as &PNG..."), QKeySequence(tr("Ctrl+E")), this, [this] { exportView(false); });
+  QAction* png = file->addAction(tr("Export view as &PNG..."), QKeySequence(tr("Ctrl+E")), this,
+                                 [this] { exportView(false); });
   png->setIconText(tr("Export PNG"));
-  file->addAction(tr("Export view as &SVG..."), QKeySequence(tr("Ctrl+Shift+E")), this, [this] { exportView(true); });
+  file->addAction(tr("Export view as &SVG..."), QKeySequence(tr("Ctrl+Shift+E")), this,
+                  [this] { exportView(true); });
   file->addAction(tr("Export energy &plot..."), this, &MainWindow::exportPlot);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->setObjectName(QStringLiteral("menu-edit"));
-  delete_ = edit->addAction(tr("&Delete selected block or wall"), this, &MainWindow::deleteSelected);
+  delete_ =
+      edit->addAction(tr("&Delete selected block or wall"), this, &MainWindow::deleteSelected);
   delete_->setEnabled(false);
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
@@ -157,13 +166,15 @@ void MainWindow::createActions() {
     session_->run();
   });
   pause_ = run->addAction(tr("&Pause"), QKeySequence(Qt::Key_F6), session_, &Session::pause);
-  step_ = run->addAction(tr("&Step (one step)"), QKeySequence(Qt::Key_F10), this, [this] { session_->step(1); });
+  step_ = run->addAction(tr("&Step (one step)"), QKeySequence(Qt::Key_F10), this,
+                         [this] { session_->step(1); });
   advance_ = run->addAction(tr("&Advance one refresh (K steps)"), QKeySequence(Qt::Key_F11), this,
                             [this] { session_->step(display_->interval()); });
   reset_ = run->addAction(tr("Rese&t"), QKeySequence(tr("Ctrl+R")), session_, &Session::reset);
   auto* toggle = new QAction(tr("Run/Pause"), this);
   toggle->setShortcut(QKeySequence(Qt::Key_Space));
-  connect(toggle, &QAction::triggered, this, [this] { session_->running() ? session_->pause() : run_->trigger(); });
+  connect(toggle, &QAction::triggered, this,
+          [this] { session_->running() ? session_->pause() : run_->trigger(); });
   addAction(toggle);
   for (QAction* a : {run_, pause_, step_, advance_, reset_}) a->setEnabled(false);
   step_->setIconText(tr("Step"));
@@ -182,8 +193,9 @@ void MainWindow::createActions() {
 
 void MainWindow::chooseFile() {
   QSettings s;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a scene"), s.value("dir/open").toString(),
-                                                    tr("Scenes (*.lua *.sandck);;All files (*)"));
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Open a scene"), s.value("dir/open").toString(),
+                                   tr("Scenes (*.lua *.sandck);;All files (*)"));
   if (path.isEmpty()) return;
   s.setValue("dir/open", QFileInfo(path).absolutePath());
   openFile(path);
@@ -220,8 +232,9 @@ void MainWindow::rebuildRecentMenu() {
   recent_menu_->clear();
   const QStringList list = QSettings().value("recent").toStringList();
   for (int i = 0; i < list.size(); ++i) {
-    QAction* a = recent_menu_->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(list[i]).fileName()),
-                                         this, [this, p = list[i]] { openFile(p); });
+    QAction* a = recent_menu_->addAction(
+        QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(list[i]).fileName()), this,
+        [this, p = list[i]] { openFile(p); });
     a->setToolTip(list[i]);
     a->setStatusTip(list[i]);
   }
@@ -279,7 +292,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 void MainWindow::onFrame(const FramePtr& f) {
   shown_ = f;
   const dem::Energy& e = f->energy;
-  history_.add({f->time, e.kinetic, e.potential, e.strain, e.dissipated, e.boundary_work, e.removed});
+  history_.add(
+      {f->time, e.kinetic, e.potential, e.strain, e.dissipated, e.boundary_work, e.removed});
   history_dirty_ = true;
   probes_->addFrame(*f, tracked_);
 }
@@ -315,8 +329,12 @@ void MainWindow::onUnstable(const QString& message, int block, quint64 step) {
   const FramePtr f = session_->latest();
   const int k = f && block >= 0 ? f->index_of(block) : -1;
   if (k >= 0)
-    where = tr("\nBlock %1 (highlighted in red) is at x = %2, y = %3 m.").arg(block).arg(f->x[k], 0, 'g', 6).arg(f->y[k], 0, 'g', 6);
-  const QString text = tr("The run became unstable at step %1 and was paused.\n%2%3").arg(step).arg(message, where);
+    where = tr("\nBlock %1 (highlighted in red) is at x = %2, y = %3 m.")
+                .arg(block)
+                .arg(f->x[k], 0, 'g', 6)
+                .arg(f->y[k], 0, 'g', 6);
+  const QString text =
+      tr("The run became unstable at step %1 and was paused.\n%2%3").arg(step).arg(message, where);
   info_->showUnstable(text);
   state_label_->setText(tr("unstable"));
   statusBar()->showMessage(message);
@@ -325,7 +343,8 @@ void MainWindow::onUnstable(const QString& message, int block, quint64 step) {
 
 void MainWindow::warn(const QString& message) {
   statusBar()->showMessage(message, 10000);
-  auto* box = new QMessageBox(QMessageBox::Warning, QStringLiteral("sand"), message, QMessageBox::Ok, this);
+  auto* box =
+      new QMessageBox(QMessageBox::Warning, QStringLiteral("sand"), message, QMessageBox::Ok, this);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();  // not modal: the run and the view stay live
 }
@@ -337,8 +356,9 @@ void MainWindow::exportView(bool svg) {
   if (path.isEmpty()) return;
   const QString ext = svg ? QStringLiteral(".svg") : QStringLiteral(".png");
   if (!path.endsWith(ext, Qt::CaseInsensitive)) path += ext;
-  const bool ok = svg ? export_svg(path, *view_->frame(), view_->camera(), view_->options(), view_->overlay())
-                      : export_png(path, *view_->frame(), view_->camera(), view_->options(), view_->overlay());
+  const bool ok =
+      svg ? export_svg(path, *view_->frame(), view_->camera(), view_->options(), view_->overlay())
+          : export_png(path, *view_->frame(), view_->camera(), view_->options(), view_->overlay());
   if (!ok) return warn(tr("Could not write %1").arg(path));
   statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
 }
@@ -349,13 +369,16 @@ void MainWindow::exportPlot() {
   if (path.isEmpty()) return;
   if (!QFileInfo(path).suffix().size()) path += QStringLiteral(".png");
   chart_->setHistory(history_);
-  if (!sand::plot::save_chart(*chart_, path, QSize(900, 560))) return warn(tr("Could not write %1").arg(path));
+  if (!sand::plot::save_chart(*chart_, path, QSize(900, 560)))
+    return warn(tr("Could not write %1").arg(path));
   statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
 }
 
 void MainWindow::deleteSelected() {
-  if (selected_block_ >= 0) session_->removeBlock(selected_block_);
-  else if (selected_wall_ >= 0) session_->removeWall(selected_wall_);
+  if (selected_block_ >= 0)
+    session_->removeBlock(selected_block_);
+  else if (selected_wall_ >= 0)
+    session_->removeWall(selected_wall_);
   view_->clearSelection();
 }
 

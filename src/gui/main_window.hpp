@@ -73,15 +73,16 @@ class MainWindow : public QMainWindow {
   sand::plot::EnergyHistory history_{1000};
   bool history_dirty_ = false;
   int chart_tick_ = 0;
-  FramePtr shown_;          // the newest frame the view took
+  FramePtr shown_;  // the newest frame the view took
   std::uint64_t panel_serial_ = 0;
   int tracked_ = -1;
   ProbeDock* probes_ = nullptr;  // the probe plot dock (probe_dock.hpp)
   int selected_block_ = -1, selected_wall_ = -1;
-  QString pending_path_;    // the file being opened (added to recent files once it opens)
+  QString pending_path_;  // the file being opened (added to recent files once it opens)
   QTimer* panel_timer_;
   QMenu* recent_menu_ = nullptr;
-  QAction *run_ = nullptr, *pause_ = nullptr, *step_ = nullptr, *advance_ = nullptr, *reset_ = nullptr;
+  QAction *run_ = nullptr, *pause_ = nullptr, *step_ = nullptr, *advance_ = nullptr,
+          *reset_ = nullptr;
   QAction* delete_ = nullptr;
   QLabel *state_label_, *time_label_, *rate_label_, *fps_label_, *cursor_label_;
 };

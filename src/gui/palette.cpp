@@ -13,7 +13,9 @@ QRgb speed_colour(double t) {
   t = std::clamp(std::isfinite(t) ? t : 1.0, 0.0, 1.0) * 4.0;
   const int i = std::min(3, static_cast<int>(t));
   const double u = t - i;
-  auto ch = [&](int c) { return static_cast<int>(std::lround(stops[i][c] + u * (stops[i + 1][c] - stops[i][c]))); };
+  auto ch = [&](int c) {
+    return static_cast<int>(std::lround(stops[i][c] + u * (stops[i + 1][c] - stops[i][c])));
+  };
   return qRgb(ch(0), ch(1), ch(2));
 }
 
@@ -46,7 +48,8 @@ double robust_max(const std::vector<double>& a, const std::vector<double>& b) {
     if (std::isfinite(v)) m.push_back(v);
   }
   if (m.empty()) return 0.0;
-  const std::size_t q = std::min(m.size() - 1, static_cast<std::size_t>(0.98 * static_cast<double>(m.size())));
+  const std::size_t q =
+      std::min(m.size() - 1, static_cast<std::size_t>(0.98 * static_cast<double>(m.size())));
   std::nth_element(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(q), m.end());
   return m[q];
 }
@@ -62,7 +65,8 @@ Colouring colour_blocks(const Frame& f, const DrawOptions& o) {
       const double k = kSpeedBins / c.speed_max;
       for (std::size_t i = 0; i < n; ++i) {
         const double s = std::hypot(f.vx[i], f.vy[i]) * k;
-        c.index[i] = static_cast<std::uint16_t>(std::isfinite(s) ? std::min<double>(s, kSpeedBins - 1) : kSpeedBins - 1);
+        c.index[i] = static_cast<std::uint16_t>(
+            std::isfinite(s) ? std::min<double>(s, kSpeedBins - 1) : kSpeedBins - 1);
       }
       break;
     }
@@ -81,7 +85,8 @@ Colouring colour_blocks(const Frame& f, const DrawOptions& o) {
       }
       for (int b = 0; b < bands; ++b) c.table.push_back(strata_colour(b));
       for (std::size_t i = 0; i < n; ++i)
-        c.index[i] = static_cast<std::uint16_t>(strata_band(f.y0[i], c.strata_lo, c.strata_hi, bands));
+        c.index[i] =
+            static_cast<std::uint16_t>(strata_band(f.y0[i], c.strata_lo, c.strata_hi, bands));
       break;
     }
   }

@@ -13,9 +13,9 @@
 namespace sand::gui {
 
 struct Colouring {
-  std::vector<QRgb> table;           // the colours in use
-  std::vector<std::uint16_t> index;  // by block index, into table
-  double speed_max = 0.0;            // m/s, top of the speed scale
+  std::vector<QRgb> table;                  // the colours in use
+  std::vector<std::uint16_t> index;         // by block index, into table
+  double speed_max = 0.0;                   // m/s, top of the speed scale
   double strata_lo = 0.0, strata_hi = 0.0;  // m, range of y0 cut into bands
 };
 

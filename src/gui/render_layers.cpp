@@ -67,8 +67,10 @@ void arrows(QPainter& p, const Frame& f, const Camera& cam, const std::vector<in
     const QPointF a = cam.to_pixel(f.x[b], f.y[b]), t(a.x() + dx, a.y() + dy);
     lines.emplace_back(a, t);
     const double h = std::min(6.0, 0.35 * len), ux = dx / len, uy = dy / len;
-    lines.emplace_back(t, QPointF(t.x() - h * (ux * 0.87 - uy * 0.5), t.y() - h * (uy * 0.87 + ux * 0.5)));
-    lines.emplace_back(t, QPointF(t.x() - h * (ux * 0.87 + uy * 0.5), t.y() - h * (uy * 0.87 - ux * 0.5)));
+    lines.emplace_back(
+        t, QPointF(t.x() - h * (ux * 0.87 - uy * 0.5), t.y() - h * (uy * 0.87 + ux * 0.5)));
+    lines.emplace_back(
+        t, QPointF(t.x() - h * (ux * 0.87 + uy * 0.5), t.y() - h * (uy * 0.87 - ux * 0.5)));
   }
   p.setPen(hairline(colour));
   p.setRenderHint(QPainter::Antialiasing, lines.size() < 6000);
@@ -84,13 +86,15 @@ std::vector<int> visible_blocks(const Frame& f, const Camera& cam) {
   out.reserve(f.size());
   for (std::size_t k = 0; k < f.size(); ++k) {
     const double r = f.radius[k];
-    if (f.x[k] + r >= v.lo.x && f.x[k] - r <= v.hi.x && f.y[k] + r >= v.lo.y && f.y[k] - r <= v.hi.y)
+    if (f.x[k] + r >= v.lo.x && f.x[k] - r <= v.hi.x && f.y[k] + r >= v.lo.y &&
+        f.y[k] - r <= v.hi.y)
       out.push_back(static_cast<int>(k));
   }
   return out;
 }
 
-void polygons(QPainter& p, const Frame& f, const Camera& cam, const std::vector<int>& vis, const Colouring& c) {
+void polygons(QPainter& p, const Frame& f, const Camera& cam, const std::vector<int>& vis,
+              const Colouring& c) {
   if (!f.shapes) return;
   QPolygonF poly;
   for (int k : vis) {
@@ -110,13 +114,15 @@ void polygons(QPainter& p, const Frame& f, const Camera& cam, const std::vector<
   }
 }
 
-void orientation_marks(QPainter& p, const Frame& f, const Camera& cam, const std::vector<int>& vis) {
+void orientation_marks(QPainter& p, const Frame& f, const Camera& cam,
+                       const std::vector<int>& vis) {
   std::vector<QLineF> lines;
   for (int k : vis) {
     const double r = f.radius[k] * cam.scale;
     if (r < 3.0) continue;  // too small to read
     const QPointF c = cam.to_pixel(f.x[k], f.y[k]);
-    lines.emplace_back(c, QPointF(c.x() + 0.85 * r * std::cos(f.angle[k]), c.y() - 0.85 * r * std::sin(f.angle[k])));
+    lines.emplace_back(c, QPointF(c.x() + 0.85 * r * std::cos(f.angle[k]),
+                                  c.y() - 0.85 * r * std::sin(f.angle[k])));
   }
   p.setPen(hairline(QColor(20, 20, 20, 150)));
   p.setRenderHint(QPainter::Antialiasing, lines.size() < 6000);
@@ -132,7 +138,8 @@ int links(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o) 
     if (inside(v, l.x1, l.y1) || inside(v, l.x2, l.y2)) vis.push_back(static_cast<int>(k));
   }
   const std::size_t stride = vis.size() > static_cast<std::size_t>(o.link_budget)
-                                 ? vis.size() / std::max(1, o.link_budget) + 1 : 1;
+                                 ? vis.size() / std::max(1, o.link_budget) + 1
+                                 : 1;
   std::vector<QLineF> lines;
   lines.reserve(vis.size() / stride + 1);
   for (std::size_t q = 0; q < vis.size(); q += stride) {
@@ -160,12 +167,14 @@ int force_chains(QPainter& p, const Frame& f, const Camera& cam, const DrawOptio
   std::vector<QLineF> cls[kClasses];
   for (const Link& l : f.links) {
     if (l.fn <= 0.0 || !(inside(v, l.x1, l.y1) || inside(v, l.x2, l.y2))) continue;
-    const int c = std::clamp(static_cast<int>(std::ceil(kClasses * l.fn / f.max_fn)) - 1, 0, kClasses - 1);
+    const int c =
+        std::clamp(static_cast<int>(std::ceil(kClasses * l.fn / f.max_fn)) - 1, 0, kClasses - 1);
     cls[c].emplace_back(cam.to_pixel(l.x1, l.y1), cam.to_pixel(l.x2, l.y2));
   }
   int lowest = 0, total = 0;
   for (int c = 0; c < kClasses; ++c) total += static_cast<int>(cls[c].size());
-  while (lowest < kClasses - 1 && total > o.link_budget) total -= static_cast<int>(cls[lowest++].size());
+  while (lowest < kClasses - 1 && total > o.link_budget)
+    total -= static_cast<int>(cls[lowest++].size());
   for (int c = lowest; c < kClasses; ++c) {
     p.setPen(line_pen(QColor(90, 20, 20, 200), wmax * (c + 1) / kClasses));
     p.drawLines(cls[c].data(), static_cast<int>(cls[c].size()));
@@ -175,7 +184,8 @@ int force_chains(QPainter& p, const Frame& f, const Camera& cam, const DrawOptio
 
 void displacements(QPainter& p, const Frame& f, const Camera& cam, const std::vector<int>& vis) {
   std::vector<QLineF> lines;
-  for (int k : thin(f, cam, vis, 6)) lines.emplace_back(cam.to_pixel(f.x0[k], f.y0[k]), cam.to_pixel(f.x[k], f.y[k]));
+  for (int k : thin(f, cam, vis, 6))
+    lines.emplace_back(cam.to_pixel(f.x0[k], f.y0[k]), cam.to_pixel(f.x[k], f.y[k]));
   p.setPen(hairline(QColor(30, 120, 50, 190)));
   p.setRenderHint(QPainter::Antialiasing, lines.size() < 6000);
   p.drawLines(lines.data(), static_cast<int>(lines.size()));
@@ -229,7 +239,8 @@ void overlay(QPainter& p, const Frame& f, const Camera& cam, const Overlay& ov) 
   ring(ov.highlighted, QColor(230, 20, 20), 5.0, true);
 }
 
-void legend(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o, const Colouring& c) {
+void legend(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o,
+            const Colouring& c) {
   const QFontMetrics fm(p.font());
   const int pad = 6, lh = fm.height();
   const QColor ink(30, 30, 30);
@@ -243,9 +254,13 @@ void legend(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o
     title = QCoreApplication::translate("sand", "material");
     for (std::size_t m = 0; m < c.table.size() && m < 8; ++m)
       swatches.emplace_back(QColor::fromRgb(c.table[m]),
-                            m < f.material_names.size() ? QString::fromStdString(f.material_names[m]) : QString::number(m));
+                            m < f.material_names.size()
+                                ? QString::fromStdString(f.material_names[m])
+                                : QString::number(m));
   } else {
-    title = QCoreApplication::translate("sand", "bands by initial height %1 .. %2 m").arg(c.strata_lo, 0, 'g', 3).arg(c.strata_hi, 0, 'g', 3);
+    title = QCoreApplication::translate("sand", "bands by initial height %1 .. %2 m")
+                .arg(c.strata_lo, 0, 'g', 3)
+                .arg(c.strata_hi, 0, 'g', 3);
   }
   const int w = std::max(150, fm.horizontalAdvance(title) + 2 * pad);
   const int rows = o.colour == ColourMode::Material ? static_cast<int>(swatches.size()) : 1;
@@ -257,7 +272,8 @@ void legend(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o
   p.drawText(box.left() + pad, box.top() + pad + fm.ascent(), title);
   const int y = box.top() + pad + lh;
   if (o.colour == ColourMode::Speed) {
-    const QRect bar(box.left() + pad, y + 2, w - 2 * pad - fm.horizontalAdvance(QStringLiteral("00000000")), lh - 4);
+    const QRect bar(box.left() + pad, y + 2,
+                    w - 2 * pad - fm.horizontalAdvance(QStringLiteral("00000000")), lh - 4);
     for (int i = 0; i < bar.width(); ++i) {
       p.setPen(QColor::fromRgb(speed_colour((i + 0.5) / bar.width())));
       p.drawLine(bar.left() + i, bar.top(), bar.left() + i, bar.bottom());
@@ -265,8 +281,10 @@ void legend(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o
     p.setPen(ink);
     p.drawText(bar.right() + 4, y + fm.ascent(), QString::number(c.speed_max, 'g', 3));
   } else if (o.colour == ColourMode::Strata) {
-    const int n = static_cast<int>(c.table.size()), bw = std::max(1, (w - 2 * pad) / std::max(1, n));
-    for (int b = 0; b < n; ++b) p.fillRect(box.left() + pad + b * bw, y + 2, bw, lh - 4, QColor::fromRgb(c.table[b]));
+    const int n = static_cast<int>(c.table.size()),
+              bw = std::max(1, (w - 2 * pad) / std::max(1, n));
+    for (int b = 0; b < n; ++b)
+      p.fillRect(box.left() + pad + b * bw, y + 2, bw, lh - 4, QColor::fromRgb(c.table[b]));
   } else {
     for (std::size_t m = 0; m < swatches.size(); ++m) {
       const int yy = y + static_cast<int>(m) * lh;

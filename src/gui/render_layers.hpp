@@ -12,7 +12,8 @@ namespace sand::gui::layers {
 
 // Blocks whose disc (or bounding circle) meets the view, by index.
 std::vector<int> visible_blocks(const Frame& f, const Camera& cam);
-void polygons(QPainter& p, const Frame& f, const Camera& cam, const std::vector<int>& vis, const Colouring& c);
+void polygons(QPainter& p, const Frame& f, const Camera& cam, const std::vector<int>& vis,
+              const Colouring& c);
 void orientation_marks(QPainter& p, const Frame& f, const Camera& cam, const std::vector<int>& vis);
 int links(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o);
 int force_chains(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o);
@@ -22,6 +23,7 @@ void velocities(QPainter& p, const Frame& f, const Camera& cam, const std::vecto
 void resultants(QPainter& p, const Frame& f, const Camera& cam, const std::vector<int>& vis);
 void walls(QPainter& p, const Frame& f, const Camera& cam, const Overlay& ov);
 void overlay(QPainter& p, const Frame& f, const Camera& cam, const Overlay& ov);
-void legend(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o, const Colouring& c);
+void legend(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o,
+            const Colouring& c);
 
 }  // namespace sand::gui::layers

@@ -13,7 +13,9 @@ namespace sand::gui {
 
 namespace {
 
-QRgb darker(QRgb c) { return qRgb(qRed(c) * 3 / 5, qGreen(c) * 3 / 5, qBlue(c) * 3 / 5); }
+QRgb darker(QRgb c) {
+  return qRgb(qRed(c) * 3 / 5, qGreen(c) * 3 / 5, qBlue(c) * 3 / 5);
+}
 
 bool is_disc(const Frame& f, int k) {
   return f.kind[k] == static_cast<std::uint8_t>(dem::BlockKind::Disc) || !f.shapes ||
@@ -21,8 +23,8 @@ bool is_disc(const Frame& f, int k) {
 }
 
 // Everything after the discs, the same for both paths.
-RenderStats finish(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o, const Overlay& ov,
-                   const std::vector<int>& vis, const Colouring& col) {
+RenderStats finish(QPainter& p, const Frame& f, const Camera& cam, const DrawOptions& o,
+                   const Overlay& ov, const std::vector<int>& vis, const Colouring& col) {
   RenderStats st;
   st.blocks_drawn = o.blocks ? static_cast<int>(vis.size()) : 0;
   p.setRenderHint(QPainter::Antialiasing, true);
@@ -53,7 +55,8 @@ RenderStats render_image(QImage& img, const Frame& f, const Camera& cam, const D
     for (int k : vis) {
       if (!is_disc(f, k)) continue;
       const QPointF c = cam.to_pixel(f.x[k], f.y[k]);
-      canvas.fill_disc(c.x(), c.y(), f.radius[k] * cam.scale, col.table[col.index[k]], edge[col.index[k]]);
+      canvas.fill_disc(c.x(), c.y(), f.radius[k] * cam.scale, col.table[col.index[k]],
+                       edge[col.index[k]]);
     }
   }
   QPainter p(&img);

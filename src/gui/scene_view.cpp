@@ -128,8 +128,10 @@ void SceneView::fit() {
 
 QImage SceneView::renderImage() const {
   QImage img(cam_.width, cam_.height, QImage::Format_RGB32);
-  if (frame_) render_image(img, *frame_, cam_, opt_, ov_);
-  else img.fill(kBackground);
+  if (frame_)
+    render_image(img, *frame_, cam_, opt_, ov_);
+  else
+    img.fill(kBackground);
   return img;
 }
 
@@ -148,7 +150,8 @@ void SceneView::paintEvent(QPaintEvent*) {
       p.setPen(QColor(90, 90, 90));
       p.drawText(buffer_.rect(), Qt::AlignCenter, tr("Open a scene: File > Open (Ctrl+O)"));
     }
-    render_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    render_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     render_total_ms_ += render_ms_;
     dirty_ = false;
     ++paints_;
@@ -224,7 +227,8 @@ void SceneView::mouseReleaseEvent(QMouseEvent* e) {
 void SceneView::mouseDoubleClickEvent(QMouseEvent* e) {
   if (input_ && input_->viewMouse(e)) return;
   // On empty space: fit the scene (on a block the first click already tracked it).
-  if (e->button() == Qt::LeftButton && (!frame_ || pick_block(*frame_, cam_.to_world(e->position()), pickTolerance()) < 0))
+  if (e->button() == Qt::LeftButton &&
+      (!frame_ || pick_block(*frame_, cam_.to_world(e->position()), pickTolerance()) < 0))
     fit();
 }
 
@@ -239,16 +243,31 @@ void SceneView::wheelEvent(QWheelEvent* e) {
 void SceneView::keyPressEvent(QKeyEvent* e) {
   if (input_ && input_->viewKey(e)) return;
   switch (e->key()) {
-    case Qt::Key_F: fit(); return;
-    case Qt::Key_Plus: case Qt::Key_Equal: cam_.zoom_at(QPointF(width() / 2.0, height() / 2.0), 1.25); stale(); return;
-    case Qt::Key_Minus: cam_.zoom_at(QPointF(width() / 2.0, height() / 2.0), 0.8); stale(); return;
-    case Qt::Key_Escape: clearSelection(); return;
-    case Qt::Key_Delete: case Qt::Key_Backspace:
-      if (ov_.selected_block >= 0) emit deleteBlockRequested(ov_.selected_block);
-      else if (ov_.selected_wall >= 0) emit deleteWallRequested(ov_.selected_wall);
+    case Qt::Key_F:
+      fit();
+      return;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+      cam_.zoom_at(QPointF(width() / 2.0, height() / 2.0), 1.25);
+      stale();
+      return;
+    case Qt::Key_Minus:
+      cam_.zoom_at(QPointF(width() / 2.0, height() / 2.0), 0.8);
+      stale();
+      return;
+    case Qt::Key_Escape:
       clearSelection();
       return;
-    default: QWidget::keyPressEvent(e);
+    case Qt::Key_Delete:
+    case Qt::Key_Backspace:
+      if (ov_.selected_block >= 0)
+        emit deleteBlockRequested(ov_.selected_block);
+      else if (ov_.selected_wall >= 0)
+        emit deleteWallRequested(ov_.selected_wall);
+      clearSelection();
+      return;
+    default:
+      QWidget::keyPressEvent(e);
   }
 }
 
@@ -263,13 +282,17 @@ void SceneView::contextMenuEvent(QContextMenuEvent* e) {
         setTracked(b);
         emit trackRequested(b);
       });
-      menu.addAction(tr("Delete block %1").arg(b), this, [this, b] { emit deleteBlockRequested(b); });
+      menu.addAction(tr("Delete block %1").arg(b), this,
+                     [this, b] { emit deleteBlockRequested(b); });
     }
-    if (wall >= 0) menu.addAction(tr("Delete wall %1").arg(wall), this, [this, wall] { emit deleteWallRequested(wall); });
-    if (ov_.tracked >= 0) menu.addAction(tr("Stop tracking"), this, [this] {
-      setTracked(-1);
-      emit trackRequested(-1);
-    });
+    if (wall >= 0)
+      menu.addAction(tr("Delete wall %1").arg(wall), this,
+                     [this, wall] { emit deleteWallRequested(wall); });
+    if (ov_.tracked >= 0)
+      menu.addAction(tr("Stop tracking"), this, [this] {
+        setTracked(-1);
+        emit trackRequested(-1);
+      });
     menu.addSeparator();
   }
   menu.addAction(tr("Fit to view"), this, &SceneView::fit);

@@ -43,8 +43,8 @@ class SceneView : public QWidget {
   const DrawOptions& options() const { return opt_; }
   void setOptions(const DrawOptions& o);
   const Overlay& overlay() const { return ov_; }
-  void setTracked(int block_id);     // -1: none; the path restarts
-  void setHighlighted(int block_id); // -1: none
+  void setTracked(int block_id);      // -1: none; the path restarts
+  void setHighlighted(int block_id);  // -1: none
   void clearSelection();
   void setInput(ViewInput* in);  // nullptr: the viewer's own clicks (track, select)
   ViewInput* input() const { return input_; }
@@ -52,7 +52,7 @@ class SceneView : public QWidget {
   void setContinuousRepaint(bool on) { continuous_ = on; }  // repaint every tick (benchmark)
   quint64 framesShown() const { return frames_shown_; }     // distinct frames taken
   quint64 paints() const { return paints_; }
-  double fps() const { return fps_; }                       // paints per second, last second
+  double fps() const { return fps_; }  // paints per second, last second
   double lastRenderMs() const { return render_ms_; }
   double totalRenderMs() const { return render_total_ms_; }  // over all paints
 
@@ -84,7 +84,7 @@ class SceneView : public QWidget {
 
  private:
   void adopt(FramePtr f);
-  void stale();  // the picture must be redrawn
+  void stale();                                              // the picture must be redrawn
   double pickTolerance() const { return 4.0 / cam_.scale; }  // 4 pixels, in metres
 
   FrameMailbox* box_ = nullptr;

@@ -9,7 +9,9 @@
 
 namespace sand::gui {
 
-bool export_png(const QString& path, const Frame& f, const Camera& cam, const DrawOptions& o, const Overlay& ov);
-bool export_svg(const QString& path, const Frame& f, const Camera& cam, const DrawOptions& o, const Overlay& ov);
+bool export_png(const QString& path, const Frame& f, const Camera& cam, const DrawOptions& o,
+                const Overlay& ov);
+bool export_svg(const QString& path, const Frame& f, const Camera& cam, const DrawOptions& o,
+                const Overlay& ov);
 
 }  // namespace sand::gui

@@ -11,7 +11,7 @@
 namespace sand::gui {
 
 namespace {
-constexpr auto kSlice = std::chrono::milliseconds(20);           // run this long, then yield
+constexpr auto kSlice = std::chrono::milliseconds(20);  // run this long, then yield
 constexpr std::uint64_t kForever = std::numeric_limits<std::uint64_t>::max();
 }  // namespace
 
@@ -32,7 +32,9 @@ void Worker::setBudget(std::uint64_t steps) {
   if (now != was) emit runningChanged(now);
 }
 
-void Worker::run() { setBudget(kForever); }
+void Worker::run() {
+  setBudget(kForever);
+}
 
 void Worker::pause() {
   if (budget_ == 0) return;
@@ -45,7 +47,9 @@ void Worker::step(int n) {
   setBudget(static_cast<std::uint64_t>(n));
 }
 
-void Worker::setDisplayInterval(int k) { interval_ = std::clamp(k, 1, 100000); }
+void Worker::setDisplayInterval(int k) {
+  interval_ = std::clamp(k, 1, 100000);
+}
 
 void Worker::schedule() {
   if (tick_queued_) return;
@@ -80,7 +84,8 @@ bool Worker::stepOnce() {
     budget_ = 0;
     publish(*sim_);  // the rolled-back state
     QString msg = QString::fromStdString(e.what());
-    msg += tr(" — rolled back to step %1 (t = %2 s)").arg(sim_->steps()).arg(sim_->time(), 0, 'g', 6);
+    msg +=
+        tr(" — rolled back to step %1 (t = %2 s)").arg(sim_->steps()).arg(sim_->time(), 0, 'g', 6);
     emit unstable(msg, e.block, e.step);
   } catch (const std::exception& e) {
     budget_ = 0;
@@ -144,7 +149,8 @@ void Worker::install(std::unique_ptr<dem::Simulation> sim, const QString& title,
   publish_seconds_ = 0.0;
   publish(*sim_);
   if (how != Install::Reset)
-    emit opened(title, static_cast<int>(sim_->blocks().size()), static_cast<int>(sim_->scene().walls.size()));
+    emit opened(title, static_cast<int>(sim_->blocks().size()),
+                static_cast<int>(sim_->scene().walls.size()));
 }
 
 void Worker::reset() {
@@ -160,7 +166,8 @@ std::unique_ptr<dem::Simulation> Worker::rebuild() {
   dem::SimulationOptions so;
   so.threads = opt_.threads;
   if (start_scene_) return std::make_unique<dem::Simulation>(*start_scene_, so);
-  return std::make_unique<dem::Simulation>(dem::Simulation::read_checkpoint(start_checkpoint_.toStdString()));
+  return std::make_unique<dem::Simulation>(
+      dem::Simulation::read_checkpoint(start_checkpoint_.toStdString()));
 }
 
 void Worker::openScene(std::shared_ptr<const dem::Scene> scene, const QString& title) {

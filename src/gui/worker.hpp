@@ -24,8 +24,8 @@ namespace sand::gui {
 class FrameMailbox;
 
 struct WorkerOptions {
-  int threads = 0;           // engine threads (0: OpenMP's default)
-  QString scripts_dir;       // the project's scripts/ folder for Lua `require`
+  int threads = 0;      // engine threads (0: OpenMP's default)
+  QString scripts_dir;  // the project's scripts/ folder for Lua `require`
 };
 
 class Worker : public QObject {
@@ -44,8 +44,8 @@ class Worker : public QObject {
   void openScene(std::shared_ptr<const dem::Scene> scene, const QString& title);
   void run();
   void pause();
-  void step(int n);         // n steps, then pause
-  void reset();             // back to the state the scene was opened in (paused)
+  void step(int n);  // n steps, then pause
+  void reset();      // back to the state the scene was opened in (paused)
   void removeWall(int id);
   void removeBlock(int id);
   void setDisplayInterval(int k);  // steps between frames, clamped to [1, 100000]

@@ -53,7 +53,8 @@ void Worker::adopt(dem::Simulation&& sim, const QString& title, Install how) {
 }
 
 bool Worker::afterScriptStep(const dem::Simulation& sim) {
-  if (sim.steps() % static_cast<std::uint64_t>(interval_) == 0 && Clock::now() - published_at_ >= kMinFrameGap)
+  if (sim.steps() % static_cast<std::uint64_t>(interval_) == 0 &&
+      Clock::now() - published_at_ >= kMinFrameGap)
     publish(sim);
   if (hold_ && !cancel_) {
     publish(sim);

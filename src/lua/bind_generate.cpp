@@ -104,7 +104,8 @@ int generate(lua_State* L) {
   if (shape == "disc" && a.has("vertices")) a.bad("vertices", "only for shape = \"polygon\"");
   if (shape == "polygon") {  // random convex polygons; `radius` is their circumradius
     if (!g.radii.empty()) a.bad("radii", "not available for polygons (use radius = {min, max})");
-    if (g.layout == dem::Layout::Dense) a.bad("layout", "polygons take \"regular\" or \"hexagonal\"");
+    if (g.layout == dem::Layout::Dense)
+      a.bad("layout", "polygons take \"regular\" or \"hexagonal\"");
     dem::PolygonGenerateSpec p;
     p.region = g.region, p.r_min = g.r_min, p.r_max = g.r_max, p.layout = g.layout;
     p.material = g.material, p.seed = g.seed, p.density_min = g.density_min;

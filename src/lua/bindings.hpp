@@ -38,7 +38,7 @@ void register_generate(lua_State* L, int module);  // sand.generate
 void register_sim(lua_State* L, int module);       // the simulation type, read_checkpoint, clock
 int scene_fluid(lua_State* L);                     // scene:fluid{...} (bind_fluid.cpp)
 void register_output(lua_State* L, int module);    // sand.write_csv, sand.plot
-void register_probes(lua_State* L);                // scene:station/track/front, sim:probe (after the two above)
+void register_probes(lua_State* L);  // scene:station/track/front, sim:probe (after the two above)
 
 SceneBox* push_scene_box(lua_State* L);  // [..., scene] with an empty box
 SimBox* push_sim_box(lua_State* L);      // [..., sim] with an empty box

@@ -182,7 +182,8 @@ class Writer {
     const dem::FluidSpec& f = *s_.fluid;
     o_ << "\n-- Pore fluid\nscene:fluid { level = " << lua_number(f.level)
        << ", density = " << lua_number(f.density) << ", viscosity = " << lua_number(f.viscosity)
-       << ",\n    velocity = " << vec(f.velocity) << ", drag = \"" << dem::to_string(f.drag) << "\"";
+       << ",\n    velocity = " << vec(f.velocity) << ", drag = \"" << dem::to_string(f.drag)
+       << "\"";
     if (f.drag != dem::DragLaw::Linear) o_ << ", cd = " << lua_number(f.cd);
     if (f.drag != dem::DragLaw::Quadratic) o_ << ", linear = " << lua_number(f.linear);
     o_ << " }\n";

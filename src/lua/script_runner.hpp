@@ -47,7 +47,7 @@ struct ScriptOptions {
   // sand.plot: draws the request to its path (throws std::runtime_error on failure); unset:
   // sand.plot is an error that says this program cannot draw plots.
   std::function<void(const PlotRequest&)> plot;
-  const std::atomic<bool>* cancel = nullptr;      // set to stop a running script
+  const std::atomic<bool>* cancel = nullptr;  // set to stop a running script
 };
 
 struct ScriptResult {

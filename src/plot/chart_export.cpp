@@ -25,8 +25,10 @@ void paint_chart(QChart& chart, QPaintDevice& device, QSize size) {
     p.fillRect(QRectF(QPointF(0, 0), QSizeF(size)), Qt::white);
     sc->render(&p, QRectF(QPointF(0, 0), QSizeF(size)), src);
   }
-  if (!own) local.removeItem(&chart);
-  else chart.setGeometry(old);
+  if (!own)
+    local.removeItem(&chart);
+  else
+    chart.setGeometry(old);
 }
 }  // namespace
 

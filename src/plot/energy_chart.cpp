@@ -47,7 +47,8 @@ EnergyChart::EnergyChart(QGraphicsItem* parent) : QChart(parent) {
 void EnergyChart::setHistory(const EnergyHistory& h) {
   const auto& v = h.samples();
   QList<QPointF> k, p, s, d, b;
-  k.reserve(v.size()), p.reserve(v.size()), s.reserve(v.size()), d.reserve(v.size()), b.reserve(v.size());
+  k.reserve(v.size()), p.reserve(v.size()), s.reserve(v.size()), d.reserve(v.size()),
+      b.reserve(v.size());
   double lo = 0.0, hi = 0.0;
   const double p0 = v.empty() ? 0.0 : v.front().potential;
   const double e0 = v.empty() ? 0.0 : v.front().total();
@@ -76,6 +77,8 @@ void EnergyChart::setHistory(const EnergyHistory& h) {
   ay_->setRange(lo - pad, hi + pad);
 }
 
-int EnergyChart::pointCount() const { return static_cast<int>(kinetic_->count()); }
+int EnergyChart::pointCount() const {
+  return static_cast<int>(kinetic_->count());
+}
 
 }  // namespace sand::plot

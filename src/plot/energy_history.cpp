@@ -5,7 +5,8 @@
 
 namespace sand::plot {
 
-EnergyHistory::EnergyHistory(std::size_t max_points) : max_points_(std::max<std::size_t>(max_points, 4)) {}
+EnergyHistory::EnergyHistory(std::size_t max_points)
+    : max_points_(std::max<std::size_t>(max_points, 4)) {}
 
 void EnergyHistory::clear() {
   samples_.clear();

@@ -17,7 +17,9 @@ struct EnergySample {
   double dissipated = 0.0;     // J
   double boundary_work = 0.0;  // J
   double removed = 0.0;        // J
-  double total() const { return kinetic + potential + strain + dissipated - boundary_work + removed; }
+  double total() const {
+    return kinetic + potential + strain + dissipated - boundary_work + removed;
+  }
 };
 
 class EnergyHistory {

@@ -17,7 +17,8 @@ namespace sand::plot {
 
 class SvgEngine final : public QPaintEngine {
  public:
-  SvgEngine(QString path, QSize size) : QPaintEngine(AllFeatures), path_(std::move(path)), size_(size) {}
+  SvgEngine(QString path, QSize size)
+      : QPaintEngine(AllFeatures), path_(std::move(path)), size_(size) {}
   using QPaintEngine::drawEllipse;
   using QPaintEngine::drawLines;
   using QPaintEngine::drawPoints;
@@ -26,10 +27,11 @@ class SvgEngine final : public QPaintEngine {
 
   bool begin(QPaintDevice*) override {
     out_.clear();
-    out_ += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" ";
+    out_ +=
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" ";
     out_ += "width=\"" + QByteArray::number(size_.width()) + "\" height=\"" +
-            QByteArray::number(size_.height()) + "\" viewBox=\"0 0 " + QByteArray::number(size_.width()) +
-            " " + QByteArray::number(size_.height()) + "\">\n";
+            QByteArray::number(size_.height()) + "\" viewBox=\"0 0 " +
+            QByteArray::number(size_.width()) + " " + QByteArray::number(size_.height()) + "\">\n";
     style_dirty_ = true;
     return true;
   }
@@ -54,10 +56,14 @@ class SvgEngine final : public QPaintEngine {
     out_ += "<path d=\"";
     for (int i = 0; i < p.elementCount(); ++i) {
       const QPainterPath::Element e = p.elementAt(i);
-      if (e.isMoveTo()) out_ += 'M';
-      else if (e.isLineTo()) out_ += 'L';
-      else if (e.isCurveTo()) out_ += 'C';
-      else out_ += ' ';
+      if (e.isMoveTo())
+        out_ += 'M';
+      else if (e.isLineTo())
+        out_ += 'L';
+      else if (e.isCurveTo())
+        out_ += 'C';
+      else
+        out_ += ' ';
       num(e.x), out_ += ' ', num(e.y), out_ += ' ';
     }
     out_ += "\" fill-rule=\"";
@@ -80,7 +86,8 @@ class SvgEngine final : public QPaintEngine {
     out_ += "<path d=\"";  // one element for a batch of lines
     for (int i = 0; i < n; ++i) {
       const QPointF a = xf_.map(lines[i].p1()), b = xf_.map(lines[i].p2());
-      out_ += 'M', num(a.x()), out_ += ' ', num(a.y()), out_ += 'L', num(b.x()), out_ += ' ', num(b.y());
+      out_ += 'M', num(a.x()), out_ += ' ', num(a.y()), out_ += 'L', num(b.x()), out_ += ' ',
+          num(b.y());
     }
     out_ += '"';
     close(false);
@@ -139,13 +146,15 @@ class SvgEngine final : public QPaintEngine {
   void drawPixmap(const QRectF& r, const QPixmap& pm, const QRectF& sr) override {
     drawImage(r, pm.toImage(), sr, Qt::AutoColor);
   }
-  void drawImage(const QRectF& r, const QImage& img, const QRectF& sr, Qt::ImageConversionFlags) override {
+  void drawImage(const QRectF& r, const QImage& img, const QRectF& sr,
+                 Qt::ImageConversionFlags) override {
     QByteArray png;
     QBuffer buf(&png);
     buf.open(QIODevice::WriteOnly);
     img.copy(sr.toAlignedRect()).save(&buf, "PNG");
     const QRectF m = xf_.mapRect(r);
-    out_ += "<image x=\"", num(m.x()), out_ += "\" y=\"", num(m.y()), out_ += "\" width=\"", num(m.width());
+    out_ += "<image x=\"", num(m.x()), out_ += "\" y=\"", num(m.y()), out_ += "\" width=\"",
+        num(m.width());
     out_ += "\" height=\"", num(m.height()), out_ += "\" href=\"data:image/png;base64,";
     out_ += png.toBase64();
     out_ += "\"/>\n";
@@ -176,16 +185,23 @@ class SvgEngine final : public QPaintEngine {
       stroke = " stroke=\"none\"";
     } else {
       const QColor c = pen_.color();
-      const double w = pen_.widthF() <= 0.0 ? 1.0 : pen_.widthF() * (pen_.isCosmetic() ? 1.0 : scale());
-      stroke = " stroke=\"" + colour(c) + "\" stroke-width=\"" + QByteArray::number(w, 'g', 4) + "\"";
-      if (c.alpha() < 255) stroke += " stroke-opacity=\"" + QByteArray::number(c.alphaF(), 'g', 3) + "\"";
-      if (pen_.capStyle() == Qt::RoundCap) stroke += " stroke-linecap=\"round\"";
-      else if (pen_.capStyle() == Qt::SquareCap) stroke += " stroke-linecap=\"square\"";
+      const double w =
+          pen_.widthF() <= 0.0 ? 1.0 : pen_.widthF() * (pen_.isCosmetic() ? 1.0 : scale());
+      stroke =
+          " stroke=\"" + colour(c) + "\" stroke-width=\"" + QByteArray::number(w, 'g', 4) + "\"";
+      if (c.alpha() < 255)
+        stroke += " stroke-opacity=\"" + QByteArray::number(c.alphaF(), 'g', 3) + "\"";
+      if (pen_.capStyle() == Qt::RoundCap)
+        stroke += " stroke-linecap=\"round\"";
+      else if (pen_.capStyle() == Qt::SquareCap)
+        stroke += " stroke-linecap=\"square\"";
       if (pen_.joinStyle() == Qt::RoundJoin) stroke += " stroke-linejoin=\"round\"";
-      if (pen_.style() == Qt::DashLine) stroke += " stroke-dasharray=\"" + QByteArray::number(4 * w) + "," +
-                                                  QByteArray::number(2 * w) + "\"";
-      else if (pen_.style() == Qt::DotLine) stroke += " stroke-dasharray=\"" + QByteArray::number(w) + "," +
-                                                      QByteArray::number(2 * w) + "\"";
+      if (pen_.style() == Qt::DashLine)
+        stroke += " stroke-dasharray=\"" + QByteArray::number(4 * w) + "," +
+                  QByteArray::number(2 * w) + "\"";
+      else if (pen_.style() == Qt::DotLine)
+        stroke +=
+            " stroke-dasharray=\"" + QByteArray::number(w) + "," + QByteArray::number(2 * w) + "\"";
     }
     QByteArray opacity;
     if (opacity_ < 1.0) opacity = " opacity=\"" + QByteArray::number(opacity_, 'g', 3) + "\"";
@@ -194,9 +210,11 @@ class SvgEngine final : public QPaintEngine {
     if (brush_.style() == Qt::NoBrush) {
       fill = " fill=\"none\"";
     } else {
-      if (brush_.gradient() && !brush_.gradient()->stops().isEmpty()) fc = brush_.gradient()->stops().front().second;
+      if (brush_.gradient() && !brush_.gradient()->stops().isEmpty())
+        fc = brush_.gradient()->stops().front().second;
       fill = " fill=\"" + colour(fc) + "\"";
-      if (fc.alpha() < 255) fill += " fill-opacity=\"" + QByteArray::number(fc.alphaF(), 'g', 3) + "\"";
+      if (fc.alpha() < 255)
+        fill += " fill-opacity=\"" + QByteArray::number(fc.alphaF(), 'g', 3) + "\"";
     }
     fill_style_ = fill + stroke + opacity;
     line_style_ = " fill=\"none\"" + stroke + opacity;
@@ -218,23 +236,36 @@ class SvgEngine final : public QPaintEngine {
 SvgDevice::SvgDevice(QString path, QSize size)
     : size_(size), engine_(std::make_unique<SvgEngine>(std::move(path), size)) {}
 SvgDevice::~SvgDevice() = default;
-QPaintEngine* SvgDevice::paintEngine() const { return engine_.get(); }
-bool SvgDevice::ok() const { return engine_->ok(); }
+QPaintEngine* SvgDevice::paintEngine() const {
+  return engine_.get();
+}
+bool SvgDevice::ok() const {
+  return engine_->ok();
+}
 
 int SvgDevice::metric(PaintDeviceMetric m) const {
   switch (m) {
-    case PdmWidth: return size_.width();
-    case PdmHeight: return size_.height();
-    case PdmWidthMM: return qRound(size_.width() * 25.4 / 96.0);
-    case PdmHeightMM: return qRound(size_.height() * 25.4 / 96.0);
-    case PdmNumColors: return 0x7fffffff;
-    case PdmDepth: return 32;
+    case PdmWidth:
+      return size_.width();
+    case PdmHeight:
+      return size_.height();
+    case PdmWidthMM:
+      return qRound(size_.width() * 25.4 / 96.0);
+    case PdmHeightMM:
+      return qRound(size_.height() * 25.4 / 96.0);
+    case PdmNumColors:
+      return 0x7fffffff;
+    case PdmDepth:
+      return 32;
     case PdmDpiX:
     case PdmDpiY:
     case PdmPhysicalDpiX:
-    case PdmPhysicalDpiY: return 96;
-    case PdmDevicePixelRatio: return 1;
-    case PdmDevicePixelRatioScaled: return static_cast<int>(QPaintDevice::devicePixelRatioFScale());
+    case PdmPhysicalDpiY:
+      return 96;
+    case PdmDevicePixelRatio:
+      return 1;
+    case PdmDevicePixelRatioScaled:
+      return static_cast<int>(QPaintDevice::devicePixelRatioFScale());
   }
   return 0;
 }

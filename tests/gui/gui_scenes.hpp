@@ -71,8 +71,8 @@ inline std::shared_ptr<dem::Scene> unit_disc() {
 }
 
 // Waits (processing events) until the session's latest frame satisfies `ok`.
-inline bool wait_frame(const sand::gui::Session& s, const std::function<bool(const sand::gui::Frame&)>& ok,
-                       int ms = 20000) {
+inline bool wait_frame(const sand::gui::Session& s,
+                       const std::function<bool(const sand::gui::Frame&)>& ok, int ms = 20000) {
   QElapsedTimer t;
   t.start();
   while (t.elapsed() < ms) {

@@ -37,9 +37,9 @@ class TestRender : public QObject {
     QImage img(64, 64, QImage::Format_RGB32);
     render_image(img, *f, camera64(), plain(), Overlay{});
     const QRgb disc = material_colour(0);
-    QCOMPARE(img.pixel(32, 32), disc);            // the centre
-    QCOMPARE(img.pixel(32 + 5, 32 - 5), disc);    // well inside
-    QCOMPARE(img.pixel(2, 2), kBackground);       // a corner
+    QCOMPARE(img.pixel(32, 32), disc);              // the centre
+    QCOMPARE(img.pixel(32 + 5, 32 - 5), disc);      // well inside
+    QCOMPARE(img.pixel(2, 2), kBackground);         // a corner
     QCOMPARE(img.pixel(32 + 12, 32), kBackground);  // just outside the rim (r = 10 px)
     QCOMPARE(img.pixel(32, 32 + 12), kBackground);
     // The rim is the darker outline, antialiased into the background.
@@ -93,7 +93,8 @@ class TestRender : public QObject {
     const QPointF floor_mid = c.to_pixel(0.5, 0.0);
     QVERIFY(qGray(img.pixel(floor_mid.toPoint())) < 120);  // the floor is a dark line
     // Every layer at once renders without trouble and draws the links.
-    o.blocks = o.links = o.force_chains = o.velocities = o.displacements = o.resultants = o.legend = true;
+    o.blocks = o.links = o.force_chains = o.velocities = o.displacements = o.resultants = o.legend =
+        true;
     const RenderStats st = render_image(img, *f, c, o, Overlay{});
     QCOMPARE(st.blocks_drawn, 3);
     QVERIFY(st.links_drawn >= 3);
@@ -111,7 +112,7 @@ class TestRender : public QObject {
     render_image(img, f, camera64(), plain(), Overlay{});
     QCOMPARE(img.pixel(32, 32), material_colour(0));
     QCOMPARE(img.pixel(32 + 12, 32), material_colour(0));  // towards the corner: inside
-    QCOMPARE(img.pixel(32 + 9, 32 - 9), kBackground);       // off the middle of a side: outside
+    QCOMPARE(img.pixel(32 + 9, 32 - 9), kBackground);      // off the middle of a side: outside
   }
 
   void a_simulated_polygon_is_drawn_with_the_engines_outline() {
@@ -147,7 +148,7 @@ class TestRender : public QObject {
     c.cx = 0.5;
     render_image(img, *f, c, plain(), Overlay{});
     QCOMPARE(img.pixel(32 + 12, 32), material_colour(0));  // towards the +x corner: inside
-    QCOMPARE(img.pixel(32 + 9, 32 - 9), kBackground);       // off the middle of a side: outside
+    QCOMPARE(img.pixel(32 + 9, 32 - 9), kBackground);      // off the middle of a side: outside
   }
 
   void colours_by_speed_and_by_stratigraphy_band() {
@@ -180,7 +181,8 @@ class TestRender : public QObject {
   void export_writes_png_and_svg() {
     QTemporaryDir dir;
     const FramePtr f = frame_of(*guitest::unit_disc());
-    const QString png = dir.filePath(QStringLiteral("v.png")), svg = dir.filePath(QStringLiteral("v.svg"));
+    const QString png = dir.filePath(QStringLiteral("v.png")),
+                  svg = dir.filePath(QStringLiteral("v.svg"));
     QVERIFY(export_png(png, *f, camera64(), plain(), Overlay{}));
     QCOMPARE(QImage(png).pixel(32, 32), material_colour(0));
     DrawOptions o = plain();

@@ -56,8 +56,8 @@ class TestView : public QObject {
     const QPointF at(100, 80);
     const dem::Vec2 before = view.camera().to_world(at);
     const double scale = view.camera().scale;
-    QWheelEvent wheel(at, view.mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton, Qt::NoModifier,
-                      Qt::NoScrollPhase, false);
+    QWheelEvent wheel(at, view.mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(&view, &wheel);
     QVERIFY(std::abs(view.camera().scale / scale - std::pow(1.0015, 240)) < 1e-9);
     const dem::Vec2 after = view.camera().to_world(at);

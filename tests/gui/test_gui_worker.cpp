@@ -128,7 +128,7 @@ class TestWorker : public QObject {
     QVERIFY(wait_frame(s, [](const Frame&) { return true; }));
     s.run();
     QVERIFY(unstable.wait(20000));
-    QCOMPARE(unstable.at(0).at(1).toInt(), 1);          // the block
+    QCOMPARE(unstable.at(0).at(1).toInt(), 1);             // the block
     QCOMPARE(unstable.at(0).at(2).toULongLong(), 200ull);  // the step it was found at
     QVERIFY(unstable.at(0).at(0).toString().contains(QStringLiteral("unstable")));
     QTRY_VERIFY(!s.running());

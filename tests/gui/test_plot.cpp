@@ -19,7 +19,8 @@ class TestPlot : public QObject {
     QVERIFY(h.samples().size() >= 40);
     QCOMPARE(h.samples().front().time, 0.0);
     QVERIFY(h.samples().back().time > 9.5);
-    for (std::size_t i = 1; i < h.samples().size(); ++i) QVERIFY(h.samples()[i].time > h.samples()[i - 1].time);
+    for (std::size_t i = 1; i < h.samples().size(); ++i)
+      QVERIFY(h.samples()[i].time > h.samples()[i - 1].time);
   }
 
   void history_restarts_when_time_goes_back() {

@@ -7,7 +7,9 @@
 namespace dem {
 
 namespace {
-double harmonic(double a, double b) { return 2.0 * a * b / (a + b); }
+double harmonic(double a, double b) {
+  return 2.0 * a * b / (a + b);
+}
 }  // namespace
 
 PairTable mix_materials(const std::vector<Material>& mats) {
@@ -36,7 +38,8 @@ bool PairTable::any_damping() const {
   return std::any_of(table.begin(), table.end(), [](const PairParams& p) { return p.zeta > 0; });
 }
 bool PairTable::any_friction() const {
-  return std::any_of(table.begin(), table.end(), [](const PairParams& p) { return p.friction > 0; });
+  return std::any_of(table.begin(), table.end(),
+                     [](const PairParams& p) { return p.friction > 0; });
 }
 bool PairTable::any_rolling() const {
   return std::any_of(table.begin(), table.end(), [](const PairParams& p) { return p.rolling > 0; });

@@ -10,16 +10,16 @@
 namespace dem {
 
 struct PairParams {
-  double kn = 0.0;        // N/m
-  double kt = 0.0;        // N/m
+  double kn = 0.0;  // N/m
+  double kt = 0.0;  // N/m
   double friction = 0.0;
   double restitution = 1.0;
-  double zeta = 0.0;      // normal damping ratio (clamped law)
+  double zeta = 0.0;  // normal damping ratio (clamped law)
   double rolling = 0.0;
   double rolling_damping = 0.0;  // fraction of the rolling mode's critical damping
-  double cohesion = 0.0;  // N
-  double inv_kn = 0.0;    // m/N (precomputed: no division in the pair loop)
-  double inv_kt = 0.0;    // m/N
+  double cohesion = 0.0;         // N
+  double inv_kn = 0.0;           // m/N (precomputed: no division in the pair loop)
+  double inv_kt = 0.0;           // m/N
 };
 
 struct PairTable {

@@ -17,7 +17,9 @@ ImpactSolution clamped_impact(double zeta) {
   return {-dv, t};
 }
 
-double min_restitution() { return clamped_impact(0.999).restitution; }
+double min_restitution() {
+  return clamped_impact(0.999).restitution;
+}
 
 double zeta_for_restitution(double e) {
   if (e >= 1.0) return 0.0;

@@ -8,8 +8,8 @@
 namespace dem {
 
 struct ImpactSolution {
-  double restitution = 1.0;   // rebound / impact normal speed
-  double duration = 0.0;      // contact time in units of 1/omega0 (first touch to F = 0)
+  double restitution = 1.0;  // rebound / impact normal speed
+  double duration = 0.0;     // contact time in units of 1/omega0 (first touch to F = 0)
 };
 
 // Exact binary impact of the clamped linear spring-dashpot, zeta in [0, 1).

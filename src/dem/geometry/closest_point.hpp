@@ -7,9 +7,9 @@
 namespace dem {
 
 struct ClosestPoint {
-  Vec2 point;         // m, closest point on the primitive
-  double t = 0.0;     // segment: 0..1 along a->b; arc: 0..1 along the sweep
-  int feature = 0;    // 0 interior, 1 start end, 2 finish end
+  Vec2 point;       // m, closest point on the primitive
+  double t = 0.0;   // segment: 0..1 along a->b; arc: 0..1 along the sweep
+  int feature = 0;  // 0 interior, 1 start end, 2 finish end
 };
 
 inline ClosestPoint closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {

@@ -15,17 +15,37 @@ struct Vec2 {
   constexpr Vec2 operator-() const { return {-x, -y}; }
   constexpr Vec2 operator*(double s) const { return {x * s, y * s}; }
   constexpr Vec2 operator/(double s) const { return {x / s, y / s}; }
-  constexpr Vec2& operator+=(Vec2 o) { x += o.x; y += o.y; return *this; }
-  constexpr Vec2& operator-=(Vec2 o) { x -= o.x; y -= o.y; return *this; }
+  constexpr Vec2& operator+=(Vec2 o) {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  constexpr Vec2& operator-=(Vec2 o) {
+    x -= o.x;
+    y -= o.y;
+    return *this;
+  }
   constexpr bool operator==(const Vec2&) const = default;
 };
 
-constexpr Vec2 operator*(double s, Vec2 v) { return {s * v.x, s * v.y}; }
-constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-constexpr Vec2 perp(Vec2 a) { return {-a.y, a.x}; }  // rotated +90 degrees
-inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
-constexpr double norm2(Vec2 a) { return dot(a, a); }
+constexpr Vec2 operator*(double s, Vec2 v) {
+  return {s * v.x, s * v.y};
+}
+constexpr double dot(Vec2 a, Vec2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+constexpr double cross(Vec2 a, Vec2 b) {
+  return a.x * b.y - a.y * b.x;
+}
+constexpr Vec2 perp(Vec2 a) {
+  return {-a.y, a.x};
+}  // rotated +90 degrees
+inline double norm(Vec2 a) {
+  return std::sqrt(dot(a, a));
+}
+constexpr double norm2(Vec2 a) {
+  return dot(a, a);
+}
 
 // Axis-aligned box.
 struct Box {

@@ -7,7 +7,7 @@
 //   front.csv                 time,main_front,main_rear,main_count,main_speed,percentile_front,
 //                             percentile_speed,max_front,blocks,runout_main,runout_percentile
 //   deposit.csv               s_lo,s_hi,count,area,bottom,top,thickness       (the final state)
-//   segregation.csv           time,split,large,small,large_y,small_y,difference,index,local_difference
+//   segregation.csv time,split,large,small,large_y,small_y,difference,index,local_difference
 //   strata.csv                band,y0_lo,y0_hi,count,mean_x,mean_y            (the final state)
 #pragma once
 #include <string>

@@ -32,16 +32,18 @@ void RunOutput::write_now(const Simulation& sim) {
   last_step_ = sim.steps();
   const Energy e = sim.energy();
   const double ratio = sim.max_overlap_ratio();
-  std::fprintf(stats_, "%.9g,%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%d,%.6g,%.9g,%.9g,%.12g,%zu\n", sim.time(),
-               sim.steps(), e.kinetic, e.potential, e.strain, e.dissipated, sim.contact_count(), ratio,
-               e.boundary_work, e.removed, e.total(), sim.blocks().size());
+  std::fprintf(stats_, "%.9g,%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%d,%.6g,%.9g,%.9g,%.12g,%zu\n",
+               sim.time(), sim.steps(), e.kinetic, e.potential, e.strain, e.dissipated,
+               sim.contact_count(), ratio, e.boundary_work, e.removed, e.total(),
+               sim.blocks().size());
   std::fflush(stats_);
   if (ratio > 0.05 && !warned_overlap_) {
     warned_overlap_ = true;
-    std::fprintf(stderr,
-                 "warning: max overlap reached %.1f%% of a radius at t = %.4g s: the contacts are too "
-                 "soft for the speeds involved (raise kn)\n",
-                 100.0 * ratio, sim.time());
+    std::fprintf(
+        stderr,
+        "warning: max overlap reached %.1f%% of a radius at t = %.4g s: the contacts are too "
+        "soft for the speeds involved (raise kn)\n",
+        100.0 * ratio, sim.time());
   }
   if (!write_frames_) return;
   char name[64];

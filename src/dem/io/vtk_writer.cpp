@@ -47,8 +47,14 @@ std::string encoded(const std::vector<T>& v) {
 
 template <class T>
 const char* vtk_type();
-template <> const char* vtk_type<double>() { return "Float64"; }
-template <> const char* vtk_type<std::int32_t>() { return "Int32"; }
+template <>
+const char* vtk_type<double>() {
+  return "Float64";
+}
+template <>
+const char* vtk_type<std::int32_t>() {
+  return "Int32";
+}
 
 template <class T>
 void array(std::ostream& o, const char* name, int comps, const std::vector<T>& v) {
@@ -68,7 +74,8 @@ void save(const std::string& path, const std::string& text) {
 }
 
 const char* kHeader =
-    "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\" "
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+    "byte_order=\"LittleEndian\" "
     "header_type=\"UInt32\">\n<PolyData>\n";
 
 // One piece: points with the blocks' data; discs as vertices (glyph them by `radius`), polygons
@@ -80,13 +87,15 @@ struct PieceData {
     pts.insert(pts.end(), {p.x, p.y, 0.0});
     vel.insert(vel.end(), {B.vx[k], B.vy[k], 0.0});
     disp.insert(disp.end(), {B.x[k] - B.x0[k], B.y[k] - B.y0[k], 0.0});
-    radius.push_back(r), angle.push_back(B.angle[k]), spin.push_back(B.spin[k]), y0.push_back(B.y0[k]);
+    radius.push_back(r), angle.push_back(B.angle[k]), spin.push_back(B.spin[k]),
+        y0.push_back(B.y0[k]);
     id.push_back(B.id[k]), mat.push_back(B.material[k]);
   }
   void write(std::ostream& o, bool polys) const {
     const std::size_t np = radius.size(), nc = offs.size();
     o << "<Piece NumberOfPoints=\"" << np << "\" NumberOfVerts=\"" << (polys ? 0 : nc)
-      << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" << (polys ? nc : 0) << "\">\n";
+      << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" << (polys ? nc : 0)
+      << "\">\n";
     o << "<PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
     array(o, "radius", 1, radius);
     array(o, "velocity", 3, vel);

@@ -9,28 +9,45 @@
 namespace dem {
 
 struct BlockArrays {
-  std::vector<double> x, y;          // m, centroid
-  std::vector<double> vx, vy;        // m/s
-  std::vector<double> angle;         // rad
-  std::vector<double> spin;          // rad/s
-  std::vector<double> fx, fy;        // N, total force of the last force evaluation
-  std::vector<double> torque;        // N m
-  std::vector<double> mass;          // kg
-  std::vector<double> inv_mass;      // 1/kg
-  std::vector<double> inv_inertia;   // 1/(kg m^2)
-  std::vector<double> radius;        // m (polygons: bounding radius about the centroid)
-  std::vector<double> x0, y0;        // m, position at start (displacement, stratigraphy)
+  std::vector<double> x, y;         // m, centroid
+  std::vector<double> vx, vy;       // m/s
+  std::vector<double> angle;        // rad
+  std::vector<double> spin;         // rad/s
+  std::vector<double> fx, fy;       // N, total force of the last force evaluation
+  std::vector<double> torque;       // N m
+  std::vector<double> mass;         // kg
+  std::vector<double> inv_mass;     // 1/kg
+  std::vector<double> inv_inertia;  // 1/(kg m^2)
+  std::vector<double> radius;       // m (polygons: bounding radius about the centroid)
+  std::vector<double> x0, y0;       // m, position at start (displacement, stratigraphy)
   std::vector<std::uint16_t> material;
-  std::vector<std::uint8_t> kind;    // BlockKind
-  std::vector<std::int32_t> shape;   // polygons: index into the shape store; discs: -1
-  std::vector<std::int32_t> id;      // stable block id
+  std::vector<std::uint8_t> kind;   // BlockKind
+  std::vector<std::int32_t> shape;  // polygons: index into the shape store; discs: -1
+  std::vector<std::int32_t> id;     // stable block id
 
   std::size_t size() const { return x.size(); }
 
   template <class F>
   void for_each_array(F&& f) {
-    f(x); f(y); f(vx); f(vy); f(angle); f(spin); f(fx); f(fy); f(torque); f(mass);
-    f(inv_mass); f(inv_inertia); f(radius); f(x0); f(y0); f(material); f(kind); f(shape); f(id);
+    f(x);
+    f(y);
+    f(vx);
+    f(vy);
+    f(angle);
+    f(spin);
+    f(fx);
+    f(fy);
+    f(torque);
+    f(mass);
+    f(inv_mass);
+    f(inv_inertia);
+    f(radius);
+    f(x0);
+    f(y0);
+    f(material);
+    f(kind);
+    f(shape);
+    f(id);
   }
   void resize(std::size_t n) {
     for_each_array([n](auto& a) { a.resize(n); });

@@ -9,14 +9,13 @@
 // scene is bit-identical across machines and C libraries.
 #include "model/generate.hpp"
 
-#include "model/piece_distance.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "geometry/closest_point.hpp"
+#include "model/piece_distance.hpp"
 #include "model/wall_pieces.hpp"
 
 namespace dem {

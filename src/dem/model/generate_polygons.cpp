@@ -1,6 +1,5 @@
 // Polygon generation (see generate_polygons.hpp): lattice sites, obstacles binned in a grid.
 #include "model/generate_polygons.hpp"
-#include "model/polygon_spec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 
 #include "geometry/closest_point.hpp"
 #include "geometry/polygon.hpp"
+#include "model/polygon_spec.hpp"
 #include "model/shapes.hpp"
 #include "model/wall_pieces.hpp"
 

@@ -1,10 +1,10 @@
 // Polygon block geometry from world vertices (see polygon_spec.hpp).
 #include "model/polygon_spec.hpp"
 
-#include "geometry/polygon.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "geometry/polygon.hpp"
 
 namespace dem {
 

@@ -7,7 +7,9 @@
 
 namespace dem {
 namespace {
-bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool finite(Vec2 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y);
+}
 void require(bool ok, const std::string& what, const std::string& key) {
   if (!ok) throw SceneError(what, key);
 }
@@ -59,8 +61,7 @@ int Scene::add_wall(WallSpec w) {
       require(w.points.size() >= 2, "needs at least two points", key);
       for (size_t i = 1; i < w.points.size(); ++i)
         require(norm2(w.points[i] - w.points[i - 1]) > 0.0,
-                "points " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide",
-                key);
+                "points " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide", key);
       if (w.kind == WallKind::Spline)
         require(std::isfinite(w.max_curvature) && w.max_curvature > 0.0,
                 "max_curvature must be > 0", "max_curvature");
@@ -112,19 +113,26 @@ void Scene::validate() const {
 
 std::string to_string(DampingKind k) {
   switch (k) {
-    case DampingKind::None: return "none";
-    case DampingKind::Local: return "local";
-    case DampingKind::Viscous: return "viscous";
-    case DampingKind::Adaptive: return "adaptive";
+    case DampingKind::None:
+      return "none";
+    case DampingKind::Local:
+      return "local";
+    case DampingKind::Viscous:
+      return "viscous";
+    case DampingKind::Adaptive:
+      return "adaptive";
   }
   return "?";
 }
 
 std::string to_string(SearchMethod m) {
   switch (m) {
-    case SearchMethod::Nbs: return "nbs";
-    case SearchMethod::AllPairs: return "all_pairs";
-    case SearchMethod::Grid: return "grid";
+    case SearchMethod::Nbs:
+      return "nbs";
+    case SearchMethod::AllPairs:
+      return "all_pairs";
+    case SearchMethod::Grid:
+      return "grid";
   }
   return "?";
 }

@@ -25,13 +25,13 @@ struct SceneError : std::runtime_error {
 
 struct Material {
   std::string name;
-  double density = 0.0;      // kg/m^3
-  double kn = 0.0;           // N/m, normal contact stiffness of a pair of this material
-  double kt = -1.0;          // N/m, tangential stiffness; < 0 means kn / 2
-  double friction = 0.5;     // Coulomb coefficient
-  double restitution = 1.0;  // normal coefficient of restitution (1: no dashpot)
-  double rolling = 0.0;      // rolling resistance coefficient (0: effect off)
-  double cohesion = 0.0;     // N, normal tensile strength (0: effect off)
+  double density = 0.0;          // kg/m^3
+  double kn = 0.0;               // N/m, normal contact stiffness of a pair of this material
+  double kt = -1.0;              // N/m, tangential stiffness; < 0 means kn / 2
+  double friction = 0.5;         // Coulomb coefficient
+  double restitution = 1.0;      // normal coefficient of restitution (1: no dashpot)
+  double rolling = 0.0;          // rolling resistance coefficient (0: effect off)
+  double cohesion = 0.0;         // N, normal tensile strength (0: effect off)
   double rolling_damping = 0.0;  // viscous part of rolling resistance, fraction of critical
   double tangential_stiffness() const { return kt < 0.0 ? 0.5 * kn : kt; }
 };
@@ -61,16 +61,16 @@ struct SplineBoundary {
 
 struct WallSpec {
   WallKind kind = WallKind::Segment;
-  std::vector<Vec2> points;    // segment: 2 points; polyline/spline: control points
-  bool closed = false;         // polyline: closed polygon wall
-  Vec2 center;                 // arc centre (m)
-  double radius = 0.0;         // arc radius (m)
-  double from_deg = 0.0;       // arc start angle (degrees, ccw from +x)
-  double to_deg = 0.0;         // arc end angle (degrees)
-  SplineBoundary boundary;     // spline end conditions
-  double max_curvature = 0.25; // spline: radians turned per piece at most
+  std::vector<Vec2> points;     // segment: 2 points; polyline/spline: control points
+  bool closed = false;          // polyline: closed polygon wall
+  Vec2 center;                  // arc centre (m)
+  double radius = 0.0;          // arc radius (m)
+  double from_deg = 0.0;        // arc start angle (degrees, ccw from +x)
+  double to_deg = 0.0;          // arc end angle (degrees)
+  SplineBoundary boundary;      // spline end conditions
+  double max_curvature = 0.25;  // spline: radians turned per piece at most
   int material = 0;
-  Vec2 velocity;               // m/s, prescribed wall velocity (0: fixed)
+  Vec2 velocity;  // m/s, prescribed wall velocity (0: fixed)
   double remove_at = std::numeric_limits<double>::infinity();  // s
   int source_line = 0;
 };
@@ -79,31 +79,31 @@ enum class DampingKind : std::uint8_t { None, Local, Viscous, Adaptive };
 enum class SearchMethod : std::uint8_t { Nbs, AllPairs, Grid };
 
 struct Settings {
-  Vec2 gravity{0.0, -9.81};     // m/s^2
-  double dt = 0.0;              // s; 0: dt_safety * critical step
+  Vec2 gravity{0.0, -9.81};  // m/s^2
+  double dt = 0.0;           // s; 0: dt_safety * critical step
   double dt_safety = 0.2;
-  double thickness = 1.0;       // m, discs are cylinders of this length
+  double thickness = 1.0;  // m, discs are cylinders of this length
   DampingKind damping = DampingKind::None;
-  double damping_value = 0.0;   // local: alpha; viscous: c (1/s); adaptive: ratio
+  double damping_value = 0.0;  // local: alpha; viscous: c (1/s); adaptive: ratio
   SearchMethod search = SearchMethod::Nbs;
-  std::optional<Box> domain;    // blocks leaving it are removed and counted
+  std::optional<Box> domain;  // blocks leaving it are removed and counted
   std::uint64_t seed = 0;
-  double margin = -1.0;         // m, search margin (buffer); < 0: automatic
-  int reorder_every = 0;        // steps between spatial re-orderings of blocks (0: never)
+  double margin = -1.0;   // m, search margin (buffer); < 0: automatic
+  int reorder_every = 0;  // steps between spatial re-orderings of blocks (0: never)
 };
 
 struct Scene {
   Settings settings;
   std::vector<Material> materials;
-  std::vector<BlockSpec> blocks;  // block id = index
-  std::vector<WallSpec> walls;    // wall id = index
-  std::optional<FluidSpec> fluid; // pore fluid (effects/fluid.hpp); absent: none
-  ProbeSpecs probes;              // measurements (probe/probe_spec.hpp); none: no probe stage
+  std::vector<BlockSpec> blocks;   // block id = index
+  std::vector<WallSpec> walls;     // wall id = index
+  std::optional<FluidSpec> fluid;  // pore fluid (effects/fluid.hpp); absent: none
+  ProbeSpecs probes;               // measurements (probe/probe_spec.hpp); none: no probe stage
 
   int add_material(Material m);
   int add_block(BlockSpec b);
   int add_wall(WallSpec w);
-  void set_fluid(FluidSpec f);  // validates (model/effects_check.cpp)
+  void set_fluid(FluidSpec f);                       // validates (model/effects_check.cpp)
   int find_material(const std::string& name) const;  // -1 if absent
   // Throws SceneError naming the offending key when the description is inconsistent.
   void validate() const;

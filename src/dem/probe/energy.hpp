@@ -16,7 +16,9 @@ struct Energy {
   double dissipated = 0.0;     // J
   double boundary_work = 0.0;  // J
   double removed = 0.0;        // J
-  double total() const { return kinetic + potential + strain + dissipated - boundary_work + removed; }
+  double total() const {
+    return kinetic + potential + strain + dissipated - boundary_work + removed;
+  }
 };
 
 Energy compute_energy(const World& w);
@@ -24,7 +26,7 @@ Energy compute_energy(const World& w);
 double pair_strain(const World& w, std::size_t p);
 double wall_contact_strain(const World& w, std::size_t k);
 double block_energy(const World& w, std::size_t k);  // kinetic + potential of one block (J)
-double max_overlap_ratio(const World& w);             // max overlap / smaller radius
+double max_overlap_ratio(const World& w);            // max overlap / smaller radius
 int count_contacts(const World& w);
 // Polygon contacts (zero without polygons): their springs' energy (J); the power their forces
 // receive from moving walls (W); releasing the springs of a removed wall (counted as dissipated).

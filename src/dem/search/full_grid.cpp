@@ -36,10 +36,12 @@ void FullGridSearch::find(const SearchInput& in, Candidates& out) {
         for (std::int32_t b = next_[a]; b >= 0; b = next_[b])
           if (near_pair(in, a, b)) out.block_pairs.push_back(pair_key(a, b));
         // Half stencil: left, lower-left, lower, lower-right.
-        const std::int64_t nb[4][2] = {{cx - 1, cy}, {cx - 1, cy - 1}, {cx, cy - 1}, {cx + 1, cy - 1}};
+        const std::int64_t nb[4][2] = {
+            {cx - 1, cy}, {cx - 1, cy - 1}, {cx, cy - 1}, {cx + 1, cy - 1}};
         for (const auto& q : nb)
           for (std::int32_t b = cell(q[0], q[1]); b >= 0; b = next_[b])
-            if (near_pair(in, a, b)) out.block_pairs.push_back(a < b ? pair_key(a, b) : pair_key(b, a));
+            if (near_pair(in, a, b))
+              out.block_pairs.push_back(a < b ? pair_key(a, b) : pair_key(b, a));
       }
     }
   if (in.walls) {
