@@ -7,6 +7,8 @@ PKGS=(build-essential cmake pkg-config
   xvfb xauth imagemagick)
 # scripts/peers.sh also runs LAMMPS side by side (issue #8's benchmark).
 [ "${SAND_PEERS:-}" = "1" ] && PKGS+=(lammps)
+# scripts/check-format.sh (CI) checks the sources against .clang-format.
+[ "${SAND_FORMAT:-}" = "1" ] && PKGS+=(clang-format)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
