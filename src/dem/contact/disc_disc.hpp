@@ -34,6 +34,16 @@ struct KernelEnergy {
 // without, 0.87-0.94 with.
 inline constexpr std::size_t kPrefetchPairs = 24;
 
+// Prefetches partner j's packed record and force sum, both of their lines: a 48-byte record
+// starts at 48 j bytes, so every other one spans two cache lines (a 24-byte sum one in four),
+// and a prefetch of its start fetches only the first. Measured with the four-lane kernel, in one
+// process alternating with and without the second lines (contact stage, tiled piles): -5 to -8 %
+// at 4e4 to 1e6 discs, +0.5 % at 1e4 (in cache).
+inline void prefetch_partner(const HotBlock* hot, BlockForce* acc, std::int32_t j) {
+  __builtin_prefetch(&hot[j].x), __builtin_prefetch(&hot[j].radius);
+  __builtin_prefetch(&acc[j].fx, 1), __builtin_prefetch(&acc[j].tq, 1);
+}
+
 template <bool kDashpot, bool kFriction, bool kOneMaterial, bool kRolling = false,
           bool kCohesion = false>
 void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
@@ -55,9 +65,7 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
   for (std::size_t p = begin; p < end; ++p) {
     const int i = pi[p], j = pj[p];
     if (p + kPrefetchPairs < end) {  // j of a pair a little ahead (kPrefetchPairs)
-      const int jf = pj[p + kPrefetchPairs];
-      __builtin_prefetch(&hot[jf]);
-      __builtin_prefetch(sink.acc + jf, 1);
+      prefetch_partner(hot, sink.acc, pj[p + kPrefetchPairs]);
     }
     const HotBlock &a = hot[i], &b = hot[j];
     const double dx = b.x - a.x, dy = b.y - a.y;

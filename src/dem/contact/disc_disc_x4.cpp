@@ -52,10 +52,8 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, BlockPairs& P, const Pair
     std::size_t at[4];
     for (std::size_t l = 0; l < 4; ++l) at[l] = p + l < end ? p + l : p;
     if (p + kPrefetchPairs + 3 < end) {  // the partners of pairs a little ahead
-      for (std::size_t l = 0; l < 4; ++l) {
-        const int jf = pj[p + kPrefetchPairs + l];
-        __builtin_prefetch(&hot[jf]), __builtin_prefetch(sink.acc + jf, 1);
-      }
+      for (std::size_t l = 0; l < 4; ++l)
+        prefetch_partner(hot, sink.acc, pj[p + kPrefetchPairs + l]);
     }
     int bi[4], bj[4];
     for (int l = 0; l < 4; ++l) bi[l] = pi[at[l]], bj[l] = pj[at[l]];
