@@ -1,9 +1,10 @@
-// The per-block loops' two-lane paths give bit for bit what their scalar loops give: the drift
-// (integrate/drift_blocks.hpp: velocities, positions, angles, the packed records, the largest
-// speed), the kick stage's loop (integrate/kick_blocks.hpp) and the force gather with or without
-// gravity and the kick (contact/force_gather.hpp: forces, velocities), over ranges of odd and even
-// length starting anywhere, with blocks that touch walls (the gather's scalar fallback) at even and
-// odd places, and with values that are not finite, which both paths must report.
+// The per-block loops' two-lane paths (and the drift's four-lane path, where the processor has
+// AVX2) give bit for bit what their scalar loops give: the drift (integrate/drift_blocks.hpp,
+// drift_blocks_x4.cpp: velocities, positions, angles, the packed records, the largest speed), the
+// kick stage's loop (integrate/kick_blocks.hpp) and the force gather with or without gravity and
+// the kick (contact/force_gather.hpp: forces, velocities), over ranges of odd and even length
+// starting anywhere, with blocks that touch walls (the gather's scalar fallback) at even and odd
+// places, and with values that are not finite, which both paths must report.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -159,6 +160,53 @@ TEST_CASE("drift: two lanes give the scalar loop's bits", "[loops]") {
         vmax = std::max(vmax, a.vx[k] * a.vx[k] + a.vy[k] * a.vy[k]);
       }
       REQUIRE(vmax_a == vmax);
+    }
+  }
+}
+
+TEST_CASE("drift: four lanes (AVX2) give the scalar loop's bits", "[loops]") {
+  const DriftRange x4 = drift_blocks_x4_kernel();
+  if (!x4) {
+    WARN("no AVX2 here (or SAND_SIMD is set): the four-block drift is not compared");
+    return;
+  }
+  for (std::size_t n : {0, 1, 2, 3, 4, 5, 7, 8, 36, 37, 38, 39, 1001}) {
+    for (const Range& r : ranges_of(n)) {
+      for (const bool stream : {false, true}) {
+        DriftData a(n, 11u + static_cast<unsigned>(n)), s(n, 11u + static_cast<unsigned>(n));
+        double vmax_a = 0.0, sum_a = 0.0, vmax_s = 0.0, sum_s = 0.0;
+        x4(a.arrays(stream), 1e-6, 2e-6, r.b, r.e, vmax_a, sum_a);
+        drift_blocks<false>(s.arrays(), 1e-6, 2e-6, r.b, r.e, vmax_s, sum_s);
+        INFO("n " << n << " range " << r.b << "-" << r.e << " stream " << stream);
+        REQUIRE(a.same(s));  // velocities, positions, angles and every packed record
+        REQUIRE(vmax_a == vmax_s);
+        REQUIRE(std::isfinite(sum_a));
+      }
+    }
+  }
+  const double bad_values[] = {std::numeric_limits<double>::quiet_NaN(),
+                               std::numeric_limits<double>::infinity()};
+  for (std::size_t at : {std::size_t{0}, std::size_t{3}, std::size_t{5}, std::size_t{8}}) {
+    for (double v : bad_values) {  // in the four lanes, the two lanes and the scalar tail
+      DriftData a(9, 3), s(9, 3);
+      a.tq[at] = s.tq[at] = v;
+      double vmax_a = 0.0, sum_a = 0.0, vmax_s = 0.0, sum_s = 0.0;
+      x4(a.arrays(), 1e-6, 2e-6, 0, 9, vmax_a, sum_a);
+      drift_blocks<false>(s.arrays(), 1e-6, 2e-6, 0, 9, vmax_s, sum_s);
+      INFO("block " << at << " torque " << v);
+      // A spin that is not finite leaves the positions finite: the angle shows it.
+      REQUIRE(!std::isfinite(a.an[at]));
+      REQUIRE(std::memcmp(&a.an[at], &s.an[at], sizeof(double)) == 0);
+      REQUIRE(vmax_a == vmax_s);
+    }
+    for (double v : bad_values) {
+      DriftData a(9, 3);
+      a.fy[at] = v;
+      double vmax_a = 0.0, sum_a = 0.0;
+      x4(a.arrays(), 1e-6, 2e-6, 0, 9, vmax_a, sum_a);
+      INFO("block " << at << " force " << v);
+      REQUIRE(!std::isfinite(sum_a));
+      if (std::isnan(v)) REQUIRE(std::isfinite(vmax_a));  // a NaN speed is not kept
     }
   }
 }

@@ -25,6 +25,7 @@ add_library(sand_dem STATIC
   model/effects_check.cpp
   contact/effect_kernels.cpp
   integrate/leapfrog.cpp
+  integrate/drift_blocks_x4.cpp
   block_ranges.cpp
   probe/energy.cpp
   probe/cost_estimate.cpp

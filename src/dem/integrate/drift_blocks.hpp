@@ -101,4 +101,11 @@ void drift_blocks(const DriftArrays a, double h, double dt, std::size_t b, std::
   vmax2_out = vmax2, sum_out = sum;
 }
 
+// The drift four blocks at a time (integrate/drift_blocks_x4.cpp, AVX2): the same bits as
+// drift_blocks; nullptr where the processor lacks AVX2 or SAND_SIMD asks for narrower loops
+// (contact/disc_disc_x4.hpp: pair_lanes).
+using DriftRange = void (*)(const DriftArrays a, double h, double dt, std::size_t b, std::size_t e,
+                            double& vmax2, double& sum);
+DriftRange drift_blocks_x4_kernel();
+
 }  // namespace dem

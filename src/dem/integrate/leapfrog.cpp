@@ -13,6 +13,8 @@
 
 namespace dem {
 
+DriftStage::DriftStage() : x4_(drift_blocks_x4_kernel()) {}
+
 void throw_if_not_finite(const World& w) {
   const BlockArrays& B = w.s.blocks;
   for (std::size_t k = 0; k < B.size(); ++k) {
@@ -52,9 +54,13 @@ void DriftStage::run(World& w) {
   double sum = 0.0;
   const BlockRanges ranges = block_ranges(w);
 #pragma omp parallel num_threads(ranges.count) reduction(max : vmax2) reduction(+ : sum) if (ranges.count > 1)
-  for_my_ranges(
-      ranges, omp_get_thread_num(), omp_get_num_threads(),
-      [&](std::size_t b, std::size_t e) { drift_blocks<true>(arrays, h, dt, b, e, vmax2, sum); });
+  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                [&](std::size_t b, std::size_t e) {
+                  if (x4_)
+                    x4_(arrays, h, dt, b, e, vmax2, sum);
+                  else
+                    drift_blocks<true>(arrays, h, dt, b, e, vmax2, sum);
+                });
   // The search's candidates stay valid while no block is farther than half the margin from
   // where the search saw it (a pair closes by at most both displacements). `moved` bounds that
   // distance by the fastest speed times the time, at no cost; when the bound reaches half the

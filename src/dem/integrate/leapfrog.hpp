@@ -15,11 +15,14 @@
 #include <emmintrin.h>
 #endif
 
+#include <cstddef>
+
 #include "stage.hpp"
 
 namespace dem {
 
 struct World;
+struct DriftArrays;  // integrate/drift_blocks.hpp
 
 // True when all three are finite: x - x is 0 for finite x and NaN otherwise, so one test of the
 // sum covers NaN and infinity.
@@ -69,9 +72,16 @@ void throw_if_not_finite(const World& w);
 
 class DriftStage final : public Stage {
  public:
+  DriftStage();
   const char* name() const override { return "drift"; }
   const char* category() const override { return "integration"; }
   void run(World& w) override;
+
+ private:
+  // The four-block loop where the processor has AVX2 (integrate/drift_blocks_x4.cpp), picked
+  // when the pipeline is built; nullptr: the two-block loop.
+  void (*x4_)(const DriftArrays, double, double, std::size_t, std::size_t, double&,
+              double&) = nullptr;
 };
 
 class KickStage final : public Stage {
