@@ -1,10 +1,11 @@
-// The per-block loops' two-lane paths (and the drift's four-lane path, where the processor has
-// AVX2) give bit for bit what their scalar loops give: the drift (integrate/drift_blocks.hpp,
-// drift_blocks_x4.cpp: velocities, positions, angles, the packed records, the largest speed), the
-// kick stage's loop (integrate/kick_blocks.hpp) and the force gather with or without gravity and
-// the kick (contact/force_gather.hpp: forces, velocities), over ranges of odd and even length
-// starting anywhere, with blocks that touch walls (the gather's scalar fallback) at even and odd
-// places, and with values that are not finite, which both paths must report.
+// The per-block loops' two-lane paths, and the four-lane paths where the processor has AVX2
+// (integrate/drift_blocks_x4.cpp, contact/force_gather_x4.cpp), give bit for bit what their
+// scalar loops give: the drift (integrate/drift_blocks.hpp: velocities, positions, angles, the
+// packed records, the largest speed), the kick stage's loop (integrate/kick_blocks.hpp) and the
+// force gather with or without gravity and the kick (contact/force_gather.hpp: forces,
+// velocities), over ranges of every length starting anywhere, with blocks that touch walls (the
+// gather's scalar fallback) at even and odd places, and with values that are not finite, which
+// every path must report.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -103,16 +104,20 @@ struct GatherData {
   }
 };
 
+// x4: the four-block loop to hold against the scalar one (contact/force_gather_x4.cpp), or none
+// for the two-block loop.
 template <bool kGravity, bool kKick>
-void check_gather(const World& w, std::size_t n, unsigned seed, double walls) {
+void check_gather(const World& w, std::size_t n, unsigned seed, double walls,
+                  GatherRange x4 = nullptr) {
   for (const Range& r : ranges_of(n)) {
     GatherData a(n, seed, walls), s(n, seed, walls);
     const bool bad_a =
-        gather_blocks<kGravity, false, kKick, true>(w, a.arrays(), 0.3, -9.81, 2e-6, r.b, r.e);
+        x4 ? x4(w, a.arrays(), 0.3, -9.81, 2e-6, r.b, r.e)
+           : gather_blocks<kGravity, false, kKick, true>(w, a.arrays(), 0.3, -9.81, 2e-6, r.b, r.e);
     const bool bad_s =
         gather_blocks<kGravity, false, kKick, false>(w, s.arrays(), 0.3, -9.81, 2e-6, r.b, r.e);
     INFO("n " << n << " range " << r.b << "-" << r.e << " walls " << walls << " gravity "
-              << kGravity << " kick " << kKick);
+              << kGravity << " kick " << kKick << " four lanes " << (x4 != nullptr));
     REQUIRE(a.same(s));
     REQUIRE(!bad_a);
     REQUIRE(!bad_s);
@@ -240,6 +245,35 @@ TEST_CASE("force gather: two lanes give the scalar loop's bits", "[loops]") {
       check_gather<true, false>(w, n, seed, walls);
       check_gather<false, true>(w, n, seed, walls);
       check_gather<false, false>(w, n, seed, walls);
+    }
+  }
+}
+
+TEST_CASE("force gather: four lanes (AVX2) give the scalar loop's bits", "[loops]") {
+  if (!gather_blocks_x4_kernel(true, true)) {
+    WARN("no AVX2 here (or SAND_SIMD is set): the four-block gather is not compared");
+    return;
+  }
+  const World w;
+  for (std::size_t n : {0, 1, 2, 3, 4, 5, 7, 8, 9, 37, 38, 39, 1000}) {
+    for (double walls : {0.0, 0.05, 0.4, 1.0}) {
+      const unsigned seed = 5u + static_cast<unsigned>(n);
+      check_gather<true, true>(w, n, seed, walls, gather_blocks_x4_kernel(true, true));
+      check_gather<true, false>(w, n, seed, walls, gather_blocks_x4_kernel(true, false));
+      check_gather<false, true>(w, n, seed, walls, gather_blocks_x4_kernel(false, true));
+      check_gather<false, false>(w, n, seed, walls, gather_blocks_x4_kernel(false, false));
+    }
+  }
+  // A value that is not finite in the four lanes, the two lanes (a group with a wall contact)
+  // and the tail is reported.
+  for (std::size_t at : {std::size_t{0}, std::size_t{2}, std::size_t{5}, std::size_t{8}}) {
+    for (int part = 0; part < 3; ++part) {
+      for (const double walls : {0.0, 0.5}) {
+        GatherData a(9, 21, walls);
+        (&a.sums[at].fx)[part] = std::numeric_limits<double>::quiet_NaN();
+        INFO("block " << at << " part " << part << " walls " << walls);
+        REQUIRE(gather_blocks_x4_kernel(true, true)(w, a.arrays(), 0.0, -9.81, 2e-6, 0, 9));
+      }
     }
   }
 }

@@ -19,6 +19,7 @@ add_library(sand_dem STATIC
   contact/contact_stage.cpp
   contact/disc_disc_x4.cpp
   contact/force_stage.cpp
+  contact/force_gather_x4.cpp
   effects/damping.cpp
   effects/wall_motion.cpp
   effects/fluid.cpp

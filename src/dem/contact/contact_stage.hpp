@@ -16,6 +16,8 @@
 
 namespace dem {
 
+struct GatherArrays;  // contact/force_gather.hpp
+
 class ContactStage final : public Stage {
  public:
   explicit ContactStage(const World& w);
@@ -44,6 +46,11 @@ class ForceStage final : public Stage {
   bool gravity_ = false;
   bool polygons_ = false;
   bool kick_ = false;
+  // The four-block gathers (with and without the kick) where the processor has AVX2
+  // (contact/force_gather.hpp); nullptr: the two-block loop.
+  bool (*x4_kick_)(const World&, const GatherArrays, double, double, double, std::size_t,
+                   std::size_t) = nullptr;
+  decltype(x4_kick_) x4_forces_ = nullptr;
   std::string name_;  // "forces", "forces + gravity", with " + kick" when it kicks
 };
 

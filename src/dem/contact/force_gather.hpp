@@ -100,4 +100,11 @@ bool gather_blocks(const World& w, const GatherArrays a, double gx, double gy, d
   return bad;
 }
 
+// The gather four blocks at a time (contact/force_gather_x4.cpp, AVX2; scenes without polygons):
+// the same bits as gather_blocks; nullptr where the processor lacks AVX2 or SAND_SIMD asks for
+// narrower loops (contact/disc_disc_x4.hpp: pair_lanes).
+using GatherRange = bool (*)(const World& w, const GatherArrays a, double gx, double gy, double h,
+                             std::size_t first, std::size_t last);
+GatherRange gather_blocks_x4_kernel(bool gravity, bool kick);
+
 }  // namespace dem

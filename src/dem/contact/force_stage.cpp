@@ -16,13 +16,17 @@ ForceStage::ForceStage(const World& w, bool kick) {
   gravity_ = w.scene.settings.gravity.x != 0.0 || w.scene.settings.gravity.y != 0.0;
   polygons_ = w.polygons;
   kick_ = kick;
+  if (!polygons_) {  // four blocks at a time where the processor has AVX2 (force_gather.hpp)
+    x4_kick_ = gather_blocks_x4_kernel(gravity_, true);
+    x4_forces_ = gather_blocks_x4_kernel(gravity_, false);
+  }
   name_ = gravity_ ? "forces + gravity" : "forces";
   if (kick_) name_ += " + kick";
 }
 
 namespace {
 template <bool kGravity, bool kPolygons, bool kKick>
-void gather(World& w) {
+void gather(World& w, GatherRange x4) {
   BlockArrays& B = w.s.blocks;
   const WallContacts& C = w.s.wall_contacts;
   const GatherArrays a{w.incidence.wall_offset.data(),
@@ -47,30 +51,33 @@ void gather(World& w) {
 #pragma omp parallel num_threads(ranges.count) reduction(| : bad) if (ranges.count > 1)
   for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
                 [&](std::size_t first, std::size_t last) {
-                  bad |=
-                      gather_blocks<kGravity, kPolygons, kKick, true>(w, a, gx, gy, h, first, last);
+                  if (x4)
+                    bad |= x4(w, a, gx, gy, h, first, last);
+                  else
+                    bad |= gather_blocks<kGravity, kPolygons, kKick, true>(w, a, gx, gy, h, first,
+                                                                           last);
                 });
   if (bad) throw_if_not_finite(w);
 }
 
 template <bool kKick>
-void pick_gather(World& w, bool gravity, bool polygons) {
+void pick_gather(World& w, bool gravity, bool polygons, GatherRange x4) {
   if (polygons)
-    gravity ? gather<true, true, kKick>(w) : gather<false, true, kKick>(w);
+    gravity ? gather<true, true, kKick>(w, nullptr) : gather<false, true, kKick>(w, nullptr);
   else
-    gravity ? gather<true, false, kKick>(w) : gather<false, false, kKick>(w);
+    gravity ? gather<true, false, kKick>(w, x4) : gather<false, false, kKick>(w, x4);
 }
 }  // namespace
 
 void ForceStage::run(World& w) {
   if (kick_)
-    pick_gather<true>(w, gravity_, polygons_);
+    pick_gather<true>(w, gravity_, polygons_, x4_kick_);
   else
-    pick_gather<false>(w, gravity_, polygons_);
+    pick_gather<false>(w, gravity_, polygons_, x4_forces_);
 }
 
 void ForceStage::prime(World& w) {
-  pick_gather<false>(w, gravity_, polygons_);
+  pick_gather<false>(w, gravity_, polygons_, x4_forces_);
 }
 
 }  // namespace dem

@@ -1,0 +1,87 @@
+// The force gather four blocks at a time (AVX2), picked at run time like the four-pair kernel
+// (contact/disc_disc_x4.hpp): force_gather.hpp's operations lane by lane, so the same bits.
+// Rationale: as for the drift (integrate/drift_blocks_x4.cpp), with the pile in cache the loop is
+// bound by the instructions it issues. Four blocks without wall contacts go through the lanes;
+// a group of four where one touches a wall, and the blocks left over, go through the two-lane
+// loop (which takes each wall-touching block alone, in order).
+#include "contact/disc_disc_x4.hpp"
+#include "contact/force_gather.hpp"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define SAND_X4 1
+#define SAND_AVX2 __attribute__((target("avx2")))
+#endif
+
+namespace dem {
+
+#if defined(SAND_X4)
+namespace {
+
+// Blocks [first, last); true when a kicked value is not finite.
+template <bool kGravity, bool kKick>
+SAND_AVX2 bool gather_range_x4(const World& w, const GatherArrays a, double gx, double gy, double h,
+                               std::size_t first, std::size_t last) {
+  bool bad = false;
+  std::size_t k = first;
+  const __m256d vgx = _mm256_set1_pd(gx), vgy = _mm256_set1_pd(gy), vh = _mm256_set1_pd(h);
+  __m256d probe = _mm256_setzero_pd();  // (v - v) summed: 0 while every value is finite
+  while (k + 4 <= last) {
+    if (a.woff[k] != a.woff[k + 4]) {  // a wall contact among the four: the two-lane loop
+      bad |= gather_blocks<kGravity, false, kKick, true>(w, a, gx, gy, h, k, k + 4);
+      k += 4;
+      continue;
+    }
+    // sums[k .. k + 3]: twelve doubles in a row, into lanes (fx), (fy), (tq), two blocks per
+    // 128-bit half as in the two-lane loop.
+    const double* s = &a.sums[k].fx;
+    const __m128d a01 = _mm_loadu_pd(s), a23 = _mm_loadu_pd(s + 2), a45 = _mm_loadu_pd(s + 4);
+    const __m128d b01 = _mm_loadu_pd(s + 6), b23 = _mm_loadu_pd(s + 8);
+    const __m128d b45 = _mm_loadu_pd(s + 10);
+    __m256d sx = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_shuffle_pd(a01, a23, 0b10)),
+                                      _mm_shuffle_pd(b01, b23, 0b10), 1);
+    __m256d sy = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_shuffle_pd(a01, a45, 0b01)),
+                                      _mm_shuffle_pd(b01, b45, 0b01), 1);
+    const __m256d st = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_shuffle_pd(a23, a45, 0b10)),
+                                            _mm_shuffle_pd(b23, b45, 0b10), 1);
+    if constexpr (kGravity) {
+      const __m256d m = _mm256_loadu_pd(a.mass + k);
+      sx = _mm256_add_pd(sx, _mm256_mul_pd(m, vgx)), sy = _mm256_add_pd(sy, _mm256_mul_pd(m, vgy));
+    }
+    _mm256_storeu_pd(a.fx + k, sx), _mm256_storeu_pd(a.fy + k, sy), _mm256_storeu_pd(a.tq + k, st);
+    if constexpr (kKick) {  // half_kick (leapfrog.hpp): v += (F im) h
+      const __m256d im = _mm256_loadu_pd(a.im + k), ii = _mm256_loadu_pd(a.ii + k);
+      const __m256d ux =
+          _mm256_add_pd(_mm256_loadu_pd(a.vx + k), _mm256_mul_pd(_mm256_mul_pd(sx, im), vh));
+      const __m256d uy =
+          _mm256_add_pd(_mm256_loadu_pd(a.vy + k), _mm256_mul_pd(_mm256_mul_pd(sy, im), vh));
+      const __m256d wk =
+          _mm256_add_pd(_mm256_loadu_pd(a.om + k), _mm256_mul_pd(_mm256_mul_pd(st, ii), vh));
+      _mm256_storeu_pd(a.vx + k, ux), _mm256_storeu_pd(a.vy + k, uy);
+      _mm256_storeu_pd(a.om + k, wk);
+      probe = _mm256_add_pd(
+          probe, _mm256_add_pd(_mm256_add_pd(_mm256_sub_pd(ux, ux), _mm256_sub_pd(uy, uy)),
+                               _mm256_sub_pd(wk, wk)));
+    }
+    k += 4;
+  }
+  // NaN compares not equal: some lane's value was not finite.
+  bad |= _mm256_movemask_pd(_mm256_cmp_pd(probe, _mm256_setzero_pd(), _CMP_NEQ_UQ)) != 0;
+  if (k < last) bad |= gather_blocks<kGravity, false, kKick, true>(w, a, gx, gy, h, k, last);
+  return bad;
+}
+
+}  // namespace
+
+GatherRange gather_blocks_x4_kernel(bool gravity, bool kick) {
+  if (pair_lanes() < 4) return nullptr;
+  if (gravity) return kick ? gather_range_x4<true, true> : gather_range_x4<true, false>;
+  return kick ? gather_range_x4<false, true> : gather_range_x4<false, false>;
+}
+#else
+GatherRange gather_blocks_x4_kernel(bool, bool) {
+  return nullptr;
+}
+#endif
+
+}  // namespace dem
