@@ -48,6 +48,20 @@ struct BlockPairs {
   }
 };
 
+// The disc-pair kernels' arrays as locals, taken in one line:
+//   const auto [pi, pj, pft, pfn, pcn, pact] = pair_streams(P);
+// The kernels store bytes (`active`), and a byte store may alias anything, so arrays read
+// through a reference to the lists would be read again after every such store.
+struct PairStreams {
+  const std::int32_t *i, *j;
+  double *ft, *fn;
+  const double* cn;
+  std::uint8_t* active;
+};
+inline PairStreams pair_streams(BlockPairs& P) {
+  return {P.i.data(), P.j.data(), P.ft.data(), P.fn.data(), P.cn.data(), P.active.data()};
+}
+
 struct WallContacts {
   std::vector<std::int32_t> block;
   std::vector<std::int32_t> group;   // smooth wall group (WallPieces::groups)

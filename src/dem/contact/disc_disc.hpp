@@ -55,10 +55,7 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
   // byte store may alias anything, so members read through references would be read again
   // after every such store (measured: ~200 instructions a pair before this, see
   // docs/performance.md).
-  const std::int32_t *pi = P.i.data(), *pj = P.j.data();
-  double *pft = P.ft.data(), *pfn = P.fn.data();
-  const double* pcn = P.cn.data();
-  std::uint8_t* pact = P.active.data();
+  const auto [pi, pj, pft, pfn, pcn, pact] = pair_streams(P);
   const PairParams one = kOneMaterial ? table.table[0] : PairParams{};
   const PairScatter sink = out;
   double diss = 0.0;

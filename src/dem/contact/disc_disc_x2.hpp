@@ -38,10 +38,7 @@ void disc_disc_range_x2(const HotBlock* hot, BlockPairs& P, const PairTable& tab
                         std::size_t begin, std::size_t end, const PairScatter& out,
                         KernelEnergy& e) {
   using namespace x2;
-  const std::int32_t *pi = P.i.data(), *pj = P.j.data();
-  double *pft = P.ft.data(), *pfn = P.fn.data();
-  const double* pcn = P.cn.data();
-  std::uint8_t* pact = P.active.data();
+  const auto [pi, pj, pft, pfn, pcn, pact] = pair_streams(P);
   const PairParams pp = table.table[0];
   const PairScatter sink = out;
   const __m128d zero = _mm_setzero_pd(), half = _mm_set1_pd(0.5), one = _mm_set1_pd(1.0);

@@ -11,12 +11,7 @@
 #include <cstring>
 
 #include "contact/disc_disc.hpp"
-
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#define SAND_X4 1
-#define SAND_AVX2 __attribute__((target("avx2")))
-#endif
+#include "simd_avx2.hpp"
 
 namespace dem {
 
@@ -31,10 +26,7 @@ template <bool kDashpot, bool kFriction>
 SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, BlockPairs& P, const PairTable& table,
                                   double dt, std::size_t begin, std::size_t end,
                                   const PairScatter& out, KernelEnergy& e) {
-  const std::int32_t *pi = P.i.data(), *pj = P.j.data();
-  double *pft = P.ft.data(), *pfn = P.fn.data();
-  const double* pcn = P.cn.data();
-  std::uint8_t* pact = P.active.data();
+  const auto [pi, pj, pft, pfn, pcn, pact] = pair_streams(P);
   const PairParams pp = table.table[0];
   const PairScatter sink = out;
   const __m256d zero = _mm256_setzero_pd(), half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);

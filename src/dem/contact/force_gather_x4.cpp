@@ -6,12 +6,7 @@
 // loop (which takes each wall-touching block alone, in order).
 #include "contact/disc_disc_x4.hpp"
 #include "contact/force_gather.hpp"
-
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#define SAND_X4 1
-#define SAND_AVX2 __attribute__((target("avx2")))
-#endif
+#include "simd_avx2.hpp"
 
 namespace dem {
 
