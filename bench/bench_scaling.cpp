@@ -60,9 +60,10 @@ dem::Scene tiled_pile(const dem::Scene& tile, int tiles, bool translate) {
 
 // The seams are not at rest: the discs by a seam slump, at 0.1-0.2 m/s, and used up the search
 // margin 3.4 times as often as the settled tile (2.4 times with mirrored tiles: a mirrored seam
-// has no wall to lean on, and by symmetry its contacts carry no friction). So a tiled pile is
-// settled the way the tile was (bench/pile.hpp: settle_cached), in 500-step chunks, at most
-// `max_steps` (in the cache's name), and its positions are cached beside the tile's.
+// has no wall to lean on, and by our reading its contacts carry no friction, by symmetry). So a
+// tiled pile is settled the way the tile was (bench/pile.hpp: settle_cached), in 500-step
+// chunks, at most `max_steps` (in the cache's name), and its positions are cached beside the
+// tile's.
 dem::Scene settle_tiled(dem::Scene s, int tiles, bool translate, int max_steps, int threads) {
   if (tiles == 1 || max_steps <= 0) return s;  // the tile is settled already
   char cache[128];

@@ -172,7 +172,7 @@ TEST_CASE("drift: two lanes give the scalar loop's bits", "[loops]") {
 TEST_CASE("drift: four lanes (AVX2) give the scalar loop's bits", "[loops]") {
   const DriftRange x4 = drift_blocks_x4_kernel();
   if (!x4) {
-    WARN("no AVX2 here (or SAND_SIMD is set): the four-block drift is not compared");
+    WARN("no AVX2 here: the four-block drift is not compared");
     return;
   }
   for (std::size_t n : {0, 1, 2, 3, 4, 5, 7, 8, 36, 37, 38, 39, 1001}) {
@@ -251,7 +251,7 @@ TEST_CASE("force gather: two lanes give the scalar loop's bits", "[loops]") {
 
 TEST_CASE("force gather: four lanes (AVX2) give the scalar loop's bits", "[loops]") {
   if (!gather_blocks_x4_kernel(true, true)) {
-    WARN("no AVX2 here (or SAND_SIMD is set): the four-block gather is not compared");
+    WARN("no AVX2 here: the four-block gather is not compared");
     return;
   }
   const World w;

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "contact/disc_disc_x4.hpp"
 #include "helpers.hpp"
+#include "simd.hpp"
 
 using namespace dem;
 
@@ -132,21 +132,21 @@ TEST_CASE("bit-identical with 1 and 2 threads where the loops really run in para
 }
 
 TEST_CASE("the scalar, two-lane and four-lane pair kernels give the same run", "[determinism]") {
-  // SAND_SIMD lowers the widest pair kernel the contact stage picks (contact/disc_disc_x4.hpp);
+  // SAND_SIMD lowers the widest loops the stages pick (simd.hpp);
   // on a processor without AVX2 the first two runs take the same kernel.
   const Scene s = big_pile(false);
-  const int widest = pair_lanes();
+  const int widest = simd_lanes();
   INFO("widest pair kernel here: " << widest << " lanes");
   const Tallies wide = tallies_after(s, 1, 150);
   REQUIRE(wide.searches > 1);
   for (const char* lanes : {"sse2", "scalar"}) {
     INFO("SAND_SIMD=" << lanes);
     REQUIRE(setenv("SAND_SIMD", lanes, 1) == 0);
-    REQUIRE(pair_lanes() == (std::string(lanes) == "scalar" ? 1 : std::min(widest, 2)));
+    REQUIRE(simd_lanes() == (std::string(lanes) == "scalar" ? 1 : std::min(widest, 2)));
     check_same(tallies_after(s, 1, 150), wide);
     check_same(tallies_after(s, 2, 150), wide);
   }
   unsetenv("SAND_SIMD");
-  CHECK(pair_lanes() == widest);
+  CHECK(simd_lanes() == widest);
   omp_set_num_threads(1);
 }

@@ -17,6 +17,7 @@ add_library(sand_dem STATIC
   contact/pair_params.cpp
   contact/contact_lists.cpp
   contact/contact_stage.cpp
+  simd.cpp
   contact/disc_disc_x4.cpp
   contact/force_stage.cpp
   contact/force_gather_x4.cpp

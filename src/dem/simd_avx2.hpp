@@ -2,7 +2,7 @@
 // by a function attribute (SAND_AVX2) rather than a file-wide -mavx2: a file-wide flag would also
 // compile the inline functions its file includes for AVX2, and the linker may keep those copies
 // for the whole program. They run only where the processor and the system report AVX2
-// (contact/disc_disc_x4.hpp: pair_lanes); the build stays generic x86-64.
+// (simd.hpp); the build stays generic x86-64.
 #pragma once
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>

@@ -13,6 +13,7 @@
 #include "contact/effect_kernels.hpp"
 #include "contact/poly_kernels.hpp"
 #include "parallel.hpp"
+#include "simd.hpp"
 
 namespace dem {
 
@@ -44,11 +45,11 @@ void pairs_kernel(World& w, std::size_t c, KernelEnergy& en) {
   disc_disc_range<D, F, One>(w.s.blocks, w.hot.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c],
                              w.pair_chunk[c + 1], out, en);
 }
-// One material: the widest kernel this processor runs (pair_lanes); all give the same bits.
+// One material: the widest kernel to use (simd.hpp: simd_lanes); all give the same bits.
 template <bool D, bool F>
 auto pick_pairs(bool one) {
   if (!one) return pairs_kernel<D, F, false, 1>;
-  const int lanes = pair_lanes();
+  const int lanes = simd_lanes();
   return lanes == 4 ? pairs_kernel<D, F, true, 4>
                     : (lanes == 2 ? pairs_kernel<D, F, true, 2> : pairs_kernel<D, F, true, 1>);
 }

@@ -17,6 +17,10 @@
 namespace dem {
 
 struct GatherArrays;  // contact/force_gather.hpp
+// A force gather over blocks [first, last); true when a kicked value is not finite
+// (contact/force_gather.hpp).
+using GatherRange = bool (*)(const World& w, const GatherArrays a, double gx, double gy, double h,
+                             std::size_t first, std::size_t last);
 
 class ContactStage final : public Stage {
  public:
@@ -48,9 +52,7 @@ class ForceStage final : public Stage {
   bool kick_ = false;
   // The four-block gathers (with and without the kick) where the processor has AVX2
   // (contact/force_gather.hpp); nullptr: the two-block loop.
-  bool (*x4_kick_)(const World&, const GatherArrays, double, double, double, std::size_t,
-                   std::size_t) = nullptr;
-  decltype(x4_kick_) x4_forces_ = nullptr;
+  GatherRange x4_kick_ = nullptr, x4_forces_ = nullptr;
   std::string name_;  // "forces", "forces + gravity", with " + kick" when it kicks
 };
 

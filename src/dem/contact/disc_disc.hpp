@@ -37,9 +37,9 @@ inline constexpr std::size_t kPrefetchPairs = 24;
 // Prefetches partner j's packed record and force sum, both of their lines: a 48-byte record
 // starts at 48 j bytes, so every other one spans two cache lines (a 24-byte sum one in four),
 // and a prefetch of its start fetches only the first. Measured in one process alternating with
-// and without the second lines (the contact stage on the tiled piles): the
-// four-lane kernel -2 to -8 % from 4e4 to 1e6 discs, +0.4 and +0.7 % at 1e4 (in cache; two
-// runs); the two-lane kernel -4 to -7 % at every size (one run).
+// and without the second lines (the contact stage on the tiled piles): the four-lane kernel -2
+// to -8 % from 4e4 to 1e6 discs, +0.4 and +0.7 % at 1e4 (in cache; two runs); the two-lane
+// kernel -4 to -7 % at every size (one run).
 inline void prefetch_partner(const HotBlock* hot, BlockForce* acc, std::int32_t j) {
   __builtin_prefetch(&hot[j].x), __builtin_prefetch(&hot[j].radius);
   __builtin_prefetch(&acc[j].fx, 1), __builtin_prefetch(&acc[j].tq, 1);

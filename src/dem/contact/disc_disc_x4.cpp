@@ -7,10 +7,8 @@
 // (add, sub, mul, div, sqrt, min, max, compares, blends; no fused multiply-add).
 #include "contact/disc_disc_x4.hpp"
 
-#include <cstdlib>
-#include <cstring>
-
 #include "contact/disc_disc.hpp"
+#include "simd.hpp"
 #include "simd_avx2.hpp"
 
 namespace dem {
@@ -191,7 +189,7 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, BlockPairs& P, const Pair
 }  // namespace
 
 PairRange disc_disc_x4_kernel(bool dashpot, bool friction) {
-  if (!__builtin_cpu_supports("avx2")) return nullptr;
+  if (!avx2_available()) return nullptr;
   if (dashpot) return friction ? disc_disc_range_x4<true, true> : disc_disc_range_x4<true, false>;
   return friction ? disc_disc_range_x4<false, true> : disc_disc_range_x4<false, false>;
 }
@@ -200,18 +198,5 @@ PairRange disc_disc_x4_kernel(bool, bool) {
   return nullptr;
 }
 #endif
-
-int pair_lanes() {
-  int widest = 1;
-#if defined(__SSE2__)
-  widest = 2;
-#endif
-  if (disc_disc_x4_kernel(true, true)) widest = 4;
-  if (const char* env = std::getenv("SAND_SIMD")) {
-    if (std::strcmp(env, "scalar") == 0) return 1;
-    if (std::strcmp(env, "sse2") == 0) return widest < 2 ? widest : 2;
-  }
-  return widest;
-}
 
 }  // namespace dem

@@ -10,6 +10,7 @@
 #pragma once
 #include <cstdint>
 
+#include "contact/contact_stage.hpp"
 #include "integrate/leapfrog.hpp"
 #include "world.hpp"
 
@@ -101,10 +102,8 @@ bool gather_blocks(const World& w, const GatherArrays a, double gx, double gy, d
 }
 
 // The gather four blocks at a time (contact/force_gather_x4.cpp, AVX2; scenes without polygons):
-// the same bits as gather_blocks; nullptr where the processor lacks AVX2 or SAND_SIMD asks for
-// narrower loops (contact/disc_disc_x4.hpp: pair_lanes).
-using GatherRange = bool (*)(const World& w, const GatherArrays a, double gx, double gy, double h,
-                             std::size_t first, std::size_t last);
+// the same bits as gather_blocks; nullptr where the processor lacks AVX2 (ForceStage picks by
+// simd.hpp's simd_lanes).
 GatherRange gather_blocks_x4_kernel(bool gravity, bool kick);
 
 }  // namespace dem

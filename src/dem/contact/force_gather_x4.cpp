@@ -1,12 +1,12 @@
-// The force gather four blocks at a time (AVX2), picked at run time like the four-pair kernel
-// (contact/disc_disc_x4.hpp): force_gather.hpp's operations lane by lane, so the same bits.
+// The force gather four blocks at a time (AVX2), picked at run time (simd.hpp):
+// force_gather.hpp's operations lane by lane, so the same bits.
 // Rationale: as for the drift (integrate/drift_blocks_x4.cpp), with the pile in cache the loop is
 // bound by the instructions it issues. Four blocks without wall contacts go through the lanes;
 // a group of four where one touches a wall, and the blocks left over, go through the two-lane
 // loop (which takes each wall-touching block alone, in order).
-#include "contact/disc_disc_x4.hpp"
 #include "contact/force_gather.hpp"
-#include "simd_avx2.hpp"
+#include "integrate/leapfrog_x4.hpp"
+#include "simd.hpp"
 
 namespace dem {
 
@@ -44,19 +44,11 @@ SAND_AVX2 bool gather_range_x4(const World& w, const GatherArrays a, double gx, 
       sx = _mm256_add_pd(sx, _mm256_mul_pd(m, vgx)), sy = _mm256_add_pd(sy, _mm256_mul_pd(m, vgy));
     }
     _mm256_storeu_pd(a.fx + k, sx), _mm256_storeu_pd(a.fy + k, sy), _mm256_storeu_pd(a.tq + k, st);
-    if constexpr (kKick) {  // half_kick (leapfrog.hpp): v += (F im) h
+    if constexpr (kKick) {
       const __m256d im = _mm256_loadu_pd(a.im + k), ii = _mm256_loadu_pd(a.ii + k);
-      const __m256d ux =
-          _mm256_add_pd(_mm256_loadu_pd(a.vx + k), _mm256_mul_pd(_mm256_mul_pd(sx, im), vh));
-      const __m256d uy =
-          _mm256_add_pd(_mm256_loadu_pd(a.vy + k), _mm256_mul_pd(_mm256_mul_pd(sy, im), vh));
-      const __m256d wk =
-          _mm256_add_pd(_mm256_loadu_pd(a.om + k), _mm256_mul_pd(_mm256_mul_pd(st, ii), vh));
-      _mm256_storeu_pd(a.vx + k, ux), _mm256_storeu_pd(a.vy + k, uy);
-      _mm256_storeu_pd(a.om + k, wk);
-      probe = _mm256_add_pd(
-          probe, _mm256_add_pd(_mm256_add_pd(_mm256_sub_pd(ux, ux), _mm256_sub_pd(uy, uy)),
-                               _mm256_sub_pd(wk, wk)));
+      const KickedX4 v = half_kick_x4(a.vx + k, a.vy + k, a.om + k, sx, sy, st, im, ii, vh);
+      store_x4(a.vx + k, a.vy + k, a.om + k, v);
+      probe = _mm256_add_pd(probe, finite_probe_x4(v));
     }
     k += 4;
   }
@@ -69,7 +61,7 @@ SAND_AVX2 bool gather_range_x4(const World& w, const GatherArrays a, double gx, 
 }  // namespace
 
 GatherRange gather_blocks_x4_kernel(bool gravity, bool kick) {
-  if (pair_lanes() < 4) return nullptr;
+  if (!avx2_available()) return nullptr;
   if (gravity) return kick ? gather_range_x4<true, true> : gather_range_x4<true, false>;
   return kick ? gather_range_x4<false, true> : gather_range_x4<false, false>;
 }

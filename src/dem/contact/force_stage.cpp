@@ -9,6 +9,7 @@
 #include "contact/contact_stage.hpp"
 #include "contact/force_gather.hpp"
 #include "integrate/leapfrog.hpp"
+#include "simd.hpp"
 
 namespace dem {
 
@@ -16,7 +17,7 @@ ForceStage::ForceStage(const World& w, bool kick) {
   gravity_ = w.scene.settings.gravity.x != 0.0 || w.scene.settings.gravity.y != 0.0;
   polygons_ = w.polygons;
   kick_ = kick;
-  if (!polygons_) {  // four blocks at a time where the processor has AVX2 (force_gather.hpp)
+  if (!polygons_ && simd_lanes() >= 4) {  // four blocks at a time (force_gather.hpp)
     x4_kick_ = gather_blocks_x4_kernel(gravity_, true);
     x4_forces_ = gather_blocks_x4_kernel(gravity_, false);
   }

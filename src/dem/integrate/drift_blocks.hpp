@@ -102,10 +102,8 @@ void drift_blocks(const DriftArrays a, double h, double dt, std::size_t b, std::
 }
 
 // The drift four blocks at a time (integrate/drift_blocks_x4.cpp, AVX2): the same bits as
-// drift_blocks; nullptr where the processor lacks AVX2 or SAND_SIMD asks for narrower loops
-// (contact/disc_disc_x4.hpp: pair_lanes).
-using DriftRange = void (*)(const DriftArrays a, double h, double dt, std::size_t b, std::size_t e,
-                            double& vmax2, double& sum);
+// drift_blocks; nullptr where the processor lacks AVX2 (DriftStage picks by simd.hpp's
+// simd_lanes).
 DriftRange drift_blocks_x4_kernel();
 
 }  // namespace dem

@@ -1,12 +1,12 @@
-// The drift four blocks at a time (AVX2), picked at run time like the four-pair kernel
-// (contact/disc_disc_x4.hpp): drift_blocks.hpp's operations lane by lane, so the same bits.
+// The drift four blocks at a time (AVX2), picked at run time (simd.hpp): drift_blocks.hpp's
+// operations lane by lane, so the same bits.
 // Rationale: on one thread, with the pile in cache, the drift is bound by the instructions it
 // issues (drift_blocks.hpp); four lanes issue half the two-lane loop's. Compiled for AVX2 by a
-// function attribute only (the build stays generic x86-64), and the blocks left over (fewer than
-// four) go through the two-lane loop.
-#include "contact/disc_disc_x4.hpp"
+// function attribute (simd_avx2.hpp); the blocks left over (fewer than four) go through the
+// two-lane loop.
 #include "integrate/drift_blocks.hpp"
-#include "simd_avx2.hpp"
+#include "integrate/leapfrog_x4.hpp"
+#include "simd.hpp"
 
 namespace dem {
 
@@ -26,17 +26,12 @@ SAND_AVX2 void drift_range_x4(const DriftArrays a, double h, double dt, std::siz
   const __m256d vh = _mm256_set1_pd(h), vdt = _mm256_set1_pd(dt);
   __m256d vmax = _mm256_set1_pd(vmax2_out), vsum = _mm256_setzero_pd();
   for (; k + 4 <= e; k += 4) {
-    // half_kick: v += F im h, (F im) first, as the scalar loop.
-    const __m256d ux = _mm256_add_pd(
-        _mm256_loadu_pd(a.vx + k),
-        _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a.fx + k), _mm256_loadu_pd(a.im + k)), vh));
-    const __m256d uy = _mm256_add_pd(
-        _mm256_loadu_pd(a.vy + k),
-        _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a.fy + k), _mm256_loadu_pd(a.im + k)), vh));
-    const __m256d wk = _mm256_add_pd(
-        _mm256_loadu_pd(a.om + k),
-        _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a.tq + k), _mm256_loadu_pd(a.ii + k)), vh));
-    _mm256_storeu_pd(a.vx + k, ux), _mm256_storeu_pd(a.vy + k, uy), _mm256_storeu_pd(a.om + k, wk);
+    const __m256d im = _mm256_loadu_pd(a.im + k);
+    const KickedX4 v = half_kick_x4(a.vx + k, a.vy + k, a.om + k, _mm256_loadu_pd(a.fx + k),
+                                    _mm256_loadu_pd(a.fy + k), _mm256_loadu_pd(a.tq + k), im,
+                                    _mm256_loadu_pd(a.ii + k), vh);
+    store_x4(a.vx + k, a.vy + k, a.om + k, v);
+    const __m256d ux = v.vx, uy = v.vy, wk = v.om;
     const __m256d xk = _mm256_add_pd(_mm256_loadu_pd(a.x + k), _mm256_mul_pd(ux, vdt));
     const __m256d yk = _mm256_add_pd(_mm256_loadu_pd(a.y + k), _mm256_mul_pd(uy, vdt));
     _mm256_storeu_pd(a.x + k, xk), _mm256_storeu_pd(a.y + k, yk);
@@ -78,7 +73,7 @@ SAND_AVX2 void drift_range_x4(const DriftArrays a, double h, double dt, std::siz
 }  // namespace
 
 DriftRange drift_blocks_x4_kernel() {
-  return pair_lanes() >= 4 ? drift_range_x4 : nullptr;
+  return avx2_available() ? drift_range_x4 : nullptr;
 }
 #else
 DriftRange drift_blocks_x4_kernel() {

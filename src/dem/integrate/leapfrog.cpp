@@ -8,12 +8,13 @@
 #include "integrate/drift_blocks.hpp"
 #include "integrate/kick_blocks.hpp"
 #include "parallel.hpp"
+#include "simd.hpp"
 #include "unstable.hpp"
 #include "world.hpp"
 
 namespace dem {
 
-DriftStage::DriftStage() : x4_(drift_blocks_x4_kernel()) {}
+DriftStage::DriftStage() : x4_(simd_lanes() >= 4 ? drift_blocks_x4_kernel() : nullptr) {}
 
 void throw_if_not_finite(const World& w) {
   const BlockArrays& B = w.s.blocks;

@@ -23,6 +23,9 @@ namespace dem {
 
 struct World;
 struct DriftArrays;  // integrate/drift_blocks.hpp
+// A drift loop over blocks [b, e) (integrate/drift_blocks.hpp).
+using DriftRange = void (*)(const DriftArrays a, double h, double dt, std::size_t b, std::size_t e,
+                            double& vmax2, double& sum);
 
 // True when all three are finite: x - x is 0 for finite x and NaN otherwise, so one test of the
 // sum covers NaN and infinity.
@@ -80,8 +83,7 @@ class DriftStage final : public Stage {
  private:
   // The four-block loop where the processor has AVX2 (integrate/drift_blocks_x4.cpp), picked
   // when the pipeline is built; nullptr: the two-block loop.
-  void (*x4_)(const DriftArrays, double, double, std::size_t, std::size_t, double&,
-              double&) = nullptr;
+  DriftRange x4_ = nullptr;
 };
 
 class KickStage final : public Stage {
