@@ -9,6 +9,7 @@
 
 #include "helpers.hpp"
 #include "simd.hpp"
+#include "world.hpp"
 
 using namespace dem;
 
@@ -148,5 +149,53 @@ TEST_CASE("the scalar, two-lane and four-lane pair kernels give the same run", "
   }
   unsetenv("SAND_SIMD");
   CHECK(simd_lanes() == widest);
+  omp_set_num_threads(1);
+}
+
+namespace {
+// big_pile's discs with the box of another material (stiffer, less friction, a dashpot, and
+// rolling resistance that only the disc-wall contacts have). With `split`, every other disc is
+// of a third material that copies the discs' own: the same physics, but the discs no longer
+// share one material, so every pair looks its parameters up in the table.
+Scene two_material_pile(bool split) {
+  Scene s = big_pile(false);
+  Material bed = test::material(2500, 2e5, 0.3, 0.8);
+  bed.name = "bed", bed.rolling = 0.05;
+  // The bed first: the discs' material is 1, so a kernel that took the table's first entry
+  // would run them with the bed's stiffness.
+  s.materials.insert(s.materials.begin(), bed);
+  for (BlockSpec& b : s.blocks) b.material += 1;
+  s.walls[0].material = 0;
+  if (split) {
+    Material copy = s.materials[1];
+    copy.name = "copy";
+    const int m = s.add_material(copy);
+    for (std::size_t k = 1; k < s.blocks.size(); k += 2) s.blocks[k].material = m;
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("discs of one material among walls of another, and of two: every pair kernel, same bits",
+          "[determinism]") {
+  const Scene shared = two_material_pile(false), split = two_material_pile(true);
+  {
+    SimulationOptions o;
+    o.threads = 1;
+    CHECK(Simulation(shared, o).world().table.disc_material == 1);
+    CHECK(Simulation(split, o).world().table.disc_material == -1);
+  }
+  // The per-pair look-up in the scalar loop, with the rolling kernel for every pair (the walls'
+  // material has rolling), against the hoisted parameters (the widest kernel, no rolling in the
+  // disc pairs) and the four-lane look-up: the same run.
+  REQUIRE(setenv("SAND_SIMD", "scalar", 1) == 0);
+  const Tallies looked_up = tallies_after(split, 1, 150);
+  unsetenv("SAND_SIMD");
+  REQUIRE(looked_up.searches > 1);
+  REQUIRE(looked_up.dissipated > 0.0);
+  check_same(tallies_after(shared, 1, 150), looked_up);
+  check_same(tallies_after(shared, 2, 150), looked_up);
+  check_same(tallies_after(split, 1, 150), looked_up);
+  check_same(tallies_after(split, 2, 150), looked_up);
   omp_set_num_threads(1);
 }

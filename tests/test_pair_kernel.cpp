@@ -4,7 +4,8 @@
 // the forces sent to later chunks, the energy dissipated and the contact count, for each of the
 // four kernels (dashpot or not, friction or not), on states of a cloud falling into a box
 // (lasting contacts, first touches and releases inside the step, pairs far apart), over ranges
-// of every length modulo 4.
+// of every length modulo 4. Discs of three materials: the four-lane kernel that takes each
+// pair's parameters from the table against the scalar look-up.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -32,8 +33,9 @@ struct Outcome {
   KernelEnergy energy;
 };
 
-// kLanes 1: the scalar kernel, 2: SSE2, 4: AVX2.
-template <bool D, bool F, int kLanes>
+// kLanes 1: the scalar kernel, 2: SSE2, 4: AVX2. kOne: the one-material kernels (hoisted
+// parameters); else the per-pair look-up (no two-lane kernel).
+template <bool D, bool F, int kLanes, bool kOne = true>
 Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t begin,
                    std::size_t end, std::int32_t own_end) {
   Outcome o;
@@ -41,11 +43,12 @@ Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t
   o.sums.assign(w.s.blocks.size(), BlockForce{});
   const PairScatter out{o.sums.data(), own_end, &o.foreign};
   if constexpr (kLanes == 4)
-    disc_disc_x4_kernel(D, F)(hot.data(), o.pairs, w.table, w.dt, begin, end, out, o.energy);
+    disc_disc_x4_kernel(D, F, kOne)(hot.data(), w.s.blocks.material.data(), o.pairs, w.table, w.dt,
+                                    begin, end, out, o.energy);
   else if constexpr (kLanes == 2)
     disc_disc_range_x2<D, F>(hot.data(), o.pairs, w.table, w.dt, begin, end, out, o.energy);
   else
-    disc_disc_range<D, F, true>(w.s.blocks, hot.data(), o.pairs, w.table, w.dt, begin, end, out,
+    disc_disc_range<D, F, kOne>(w.s.blocks, hot.data(), o.pairs, w.table, w.dt, begin, end, out,
                                 o.energy);
   return o;
 }
@@ -64,25 +67,26 @@ void same_outcome(const Outcome& a, const Outcome& b) {
   CHECK(a.energy.contacts == b.energy.contacts);
 }
 
-template <bool D, bool F>
+template <bool D, bool F, bool kOne = true>
 void compare_kernels(const World& w, const std::vector<HotBlock>& hot) {
   const std::size_t np = w.s.pairs.size();
   const std::int32_t n = static_cast<std::int32_t>(w.s.blocks.size());
-  const bool x4 = disc_disc_x4_kernel(D, F) != nullptr;
+  const bool x4 = disc_disc_x4_kernel(D, F, kOne) != nullptr;
   // Four starts: every range length modulo 4 (the lanes past the end of a range write nothing).
   for (std::size_t begin = 0; begin < 4; ++begin) {
     for (const std::int32_t own_end : {n, n / 2}) {  // n / 2: half the partners are foreign
       INFO("dashpot " << D << " friction " << F << " begin " << begin << " own_end " << own_end);
-      const Outcome a = run_kernel<D, F, 1>(w, hot, begin, np, own_end);
-      same_outcome(a, run_kernel<D, F, 2>(w, hot, begin, np, own_end));
-      if (x4) same_outcome(a, run_kernel<D, F, 4>(w, hot, begin, np, own_end));
+      const Outcome a = run_kernel<D, F, 1, kOne>(w, hot, begin, np, own_end);
+      if (kOne) same_outcome(a, run_kernel<D, F, 2>(w, hot, begin, np, own_end));
+      if (x4) same_outcome(a, run_kernel<D, F, 4, kOne>(w, hot, begin, np, own_end));
     }
   }
 }
 }  // namespace
 
 TEST_CASE("the two- and four-lane disc kernels equal the scalar one bit for bit", "[contacts]") {
-  if (!disc_disc_x4_kernel(true, true)) WARN("no AVX2 here: the four-lane kernel is not compared");
+  if (!disc_disc_x4_kernel(true, true, true))
+    WARN("no AVX2 here: the four-lane kernel is not compared");
   // 600 discs dropped in rows into a box, with damping and friction: at the sampled steps some
   // pairs touch lastingly, some touch or separate inside the step, some are far apart.
   Scene s;
@@ -127,5 +131,46 @@ TEST_CASE("the two- and four-lane disc kernels equal the scalar one bit for bit"
   CHECK(far > 100);
   CHECK(window > 0);
   CHECK(lasting > 1000);
+}
+
+TEST_CASE("the four-lane kernel for several materials equals the scalar look-up bit for bit",
+          "[contacts]") {
+  if (!disc_disc_x4_kernel(true, true, false)) {
+    WARN("no AVX2 here: the four-lane kernel is not compared");
+    return;
+  }
+  // Three materials that differ in every parameter the law reads (stiffnesses, friction,
+  // restitution), the discs of all three in turn, so the four lanes of a group mostly hold pairs
+  // of different parameters; the box of the first.
+  Scene s;
+  s.add_material(test::material(2500, 1e5, 0.5, 0.5));
+  Material soft = test::material(2000, 4e4, 0.3, 0.8), stiff = test::material(2700, 3e5, 0.7, 0.2);
+  soft.name = "soft", stiff.name = "stiff", stiff.kt = 0.3 * stiff.kn;
+  s.add_material(soft);
+  s.add_material(stiff);
+  test::polyline(s, {{0, 0.3}, {0, 0}, {0.12, 0}, {0.12, 0.3}});
+  for (int row = 0; row < 30; ++row)
+    for (int k = 0; k < 20; ++k)
+      test::disc(s, 0.004 + 0.0056 * k + 0.001 * (row % 2), 0.004 + 0.006 * row,
+                 0.0022 + 0.0003 * ((k * 7 + row * 3) % 5), {0.05 * ((k % 3) - 1.0), -0.3},
+                 (k + row) % 3);
+  Simulation sim(s);
+  REQUIRE(sim.world().table.disc_material == -1);
+  int mixed = 0;  // touching pairs of two materials
+  for (int snapshot = 0; snapshot < 4; ++snapshot) {
+    sim.run(1500);
+    const World& w = sim.world();
+    const BlockArrays& B = w.s.blocks;
+    std::vector<HotBlock> hot(B.size());
+    for (std::size_t k = 0; k < B.size(); ++k)
+      hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+    for (std::size_t p = 0; p < w.s.pairs.size(); ++p)
+      mixed += w.s.pairs.active[p] && B.material[w.s.pairs.i[p]] != B.material[w.s.pairs.j[p]];
+    compare_kernels<true, true, false>(w, hot);
+    compare_kernels<true, false, false>(w, hot);
+    compare_kernels<false, true, false>(w, hot);
+    compare_kernels<false, false, false>(w, hot);
+  }
+  CHECK(mixed > 1000);
 }
 #endif

@@ -23,6 +23,20 @@ namespace dem {
 
 namespace {
 
+// The material every disc is of, or -1 when they differ (polygons have their own pair lists, so
+// they do not count); 0 without discs.
+int shared_disc_material(const BlockArrays& B) {
+  int m = -2;
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    if (B.kind[k] != static_cast<std::uint8_t>(BlockKind::Disc)) continue;
+    if (m == -2)
+      m = B.material[k];
+    else if (B.material[k] != m)
+      return -1;
+  }
+  return m == -2 ? 0 : m;
+}
+
 // A polygon block (PBlock): mass properties from its vertices (geometry/polygon.hpp), the
 // body-frame vertices into the state's shape store, the bounding radius into `radius` (so the
 // search needs nothing else).
@@ -178,6 +192,9 @@ void Simulation::build(State* restored) {
   } catch (const std::invalid_argument& e) {
     throw SceneError(e.what(), "restitution");
   }
+  // All discs of one material (the walls may be of others): the one-material pair kernels, with
+  // that material's parameters hoisted out of the loop, serve every disc pair.
+  w.table.disc_material = shared_disc_material(B);
   w.dashpot = w.table.any_damping();
   w.friction = w.table.any_friction();
   // Rolling resistance and cohesion (contact/rolling.hpp, contact/cohesion.hpp): a bond reaches

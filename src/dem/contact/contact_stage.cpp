@@ -30,9 +30,10 @@ namespace {
 template <bool D, bool F, bool One, int kLanes>
 void pairs_kernel(World& w, std::size_t c, KernelEnergy& en) {
   const PairScatter out = begin_block_chunk(w, c);
-  if constexpr (One && kLanes == 4) {  // four pairs at a time (contact/disc_disc_x4.hpp)
-    static const PairRange x4 = disc_disc_x4_kernel(D, F);
-    x4(w.hot.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c], w.pair_chunk[c + 1], out, en);
+  if constexpr (kLanes == 4) {  // four pairs at a time (contact/disc_disc_x4.hpp)
+    static const PairRange x4 = disc_disc_x4_kernel(D, F, One);
+    x4(w.hot.data(), w.s.blocks.material.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c],
+       w.pair_chunk[c + 1], out, en);
     return;
   }
 #if defined(__SSE2__)
@@ -45,11 +46,12 @@ void pairs_kernel(World& w, std::size_t c, KernelEnergy& en) {
   disc_disc_range<D, F, One>(w.s.blocks, w.hot.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c],
                              w.pair_chunk[c + 1], out, en);
 }
-// One material: the widest kernel to use (simd.hpp: simd_lanes); all give the same bits.
+// The widest kernel to use (simd.hpp: simd_lanes); all give the same bits. Discs of several
+// materials: four lanes, or the scalar loop (no two-lane kernel looks parameters up).
 template <bool D, bool F>
 auto pick_pairs(bool one) {
-  if (!one) return pairs_kernel<D, F, false, 1>;
   const int lanes = simd_lanes();
+  if (!one) return lanes == 4 ? pairs_kernel<D, F, false, 4> : pairs_kernel<D, F, false, 1>;
   return lanes == 4 ? pairs_kernel<D, F, true, 4>
                     : (lanes == 2 ? pairs_kernel<D, F, true, 2> : pairs_kernel<D, F, true, 1>);
 }
@@ -101,8 +103,9 @@ void cut_work(World& w, std::size_t cb, int team) {
 }  // namespace
 
 ContactStage::ContactStage(const World& w) {
-  // One material: its parameters are hoisted out of the loop (no table look-up per pair).
-  const bool one = w.table.n == 1;
+  // Every disc of one material (pair_params.hpp: disc_material): its parameters are hoisted out of
+  // the loop, no table look-up per pair, and the widest kernels serve.
+  const bool one = w.table.disc_material >= 0;
   if (w.dashpot && w.friction)
     pairs_ = pick_pairs<true, true>(one), walls_ = walls_kernel<true, true>;
   if (w.dashpot && !w.friction)
@@ -112,8 +115,14 @@ ContactStage::ContactStage(const World& w) {
   if (!w.dashpot && !w.friction)
     pairs_ = pick_pairs<false, false>(one), walls_ = walls_kernel<false, false>;
   if (w.rolling || w.cohesion) {  // the effect kernels (contact/effect_kernels.hpp)
-    const EffectKernels k = pick_effect_kernels(w.dashpot, w.friction, one, w.rolling, w.cohesion);
-    pairs_ = k.pairs, walls_ = k.walls;
+    walls_ = pick_effect_kernels(w.dashpot, w.friction, one, w.rolling, w.cohesion).walls;
+    // The disc pairs take an effect's kernel only when they can have it: with every disc of one
+    // material whose rolling or cohesion is zero (only a wall's material has it), the plain
+    // kernel gives the same bits (the effect kernels skip the effect where its parameter is 0).
+    const bool rolling = w.rolling && (!one || w.table.disc_pair().rolling > 0.0);
+    const bool cohesion = w.cohesion && (!one || w.table.disc_pair().cohesion > 0.0);
+    if (rolling || cohesion)
+      pairs_ = pick_effect_kernels(w.dashpot, w.friction, one, rolling, cohesion).pairs;
     if (w.rolling) name_ += " + rolling resistance";
     if (w.cohesion) name_ += " + cohesion";
   }

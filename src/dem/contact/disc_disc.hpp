@@ -56,7 +56,7 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
   // after every such store (measured: ~200 instructions a pair before this, see
   // docs/performance.md).
   const auto [pi, pj, pft, pfn, pcn, pact] = pair_streams(P);
-  const PairParams one = kOneMaterial ? table.table[0] : PairParams{};
+  const PairParams one = kOneMaterial ? table.disc_pair() : PairParams{};
   const PairScatter sink = out;
   double diss = 0.0;
   int contacts = 0;

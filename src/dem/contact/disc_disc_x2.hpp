@@ -39,7 +39,7 @@ void disc_disc_range_x2(const HotBlock* hot, BlockPairs& P, const PairTable& tab
                         KernelEnergy& e) {
   using namespace x2;
   const auto [pi, pj, pft, pfn, pcn, pact] = pair_streams(P);
-  const PairParams pp = table.table[0];
+  const PairParams pp = table.disc_pair();
   const PairScatter sink = out;
   const __m128d zero = _mm_setzero_pd(), half = _mm_set1_pd(0.5), one = _mm_set1_pd(1.0);
   const __m128d sign = _mm_set1_pd(-0.0), vdt = _mm_set1_pd(dt), half_dt = _mm_set1_pd(0.5 * dt);

@@ -3,8 +3,10 @@
 // the first four are taken record by record, then transposed into lanes. The per-lane results
 // go out in pair order (history, forces into the sums, the energy), as the scalar kernel writes
 // them; lanes in the window of first touch or release take the scalar law, lanes far apart
-// write nothing. Only the AVX2 instructions that round as their SSE2 and scalar forms do
-// (add, sub, mul, div, sqrt, min, max, compares, blends; no fused multiply-add).
+// write nothing. Discs of several materials: each lane's parameters from the table, after the
+// lanes far apart are known (they need none), the rest the same. Only the AVX2 instructions that
+// round as their SSE2 and scalar forms do (add, sub, mul, div, sqrt, min, max, compares, blends; no
+// fused multiply-add).
 #include "contact/disc_disc_x4.hpp"
 
 #include "contact/disc_disc.hpp"
@@ -20,20 +22,28 @@ SAND_AVX2 inline __m256d blend4(__m256d mask, __m256d a, __m256d b) {  // mask ?
   return _mm256_blendv_pd(b, a, mask);
 }
 
-template <bool kDashpot, bool kFriction>
-SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, BlockPairs& P, const PairTable& table,
-                                  double dt, std::size_t begin, std::size_t end,
-                                  const PairScatter& out, KernelEnergy& e) {
+// Four lanes of one parameter: `field` of each lane's pair parameters.
+SAND_AVX2 inline __m256d lanes_of(const PairParams* const q[4], double PairParams::*field) {
+  return _mm256_set_pd(q[3]->*field, q[2]->*field, q[1]->*field, q[0]->*field);
+}
+
+template <bool kDashpot, bool kFriction, bool kOne>
+SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const std::uint16_t* mat, BlockPairs& P,
+                                  const PairTable& table, double dt, std::size_t begin,
+                                  std::size_t end, const PairScatter& out, KernelEnergy& e) {
   const auto [pi, pj, pft, pfn, pcn, pact] = pair_streams(P);
-  const PairParams pp = table.table[0];
+  const PairParams pp = kOne ? table.disc_pair() : PairParams{};
   const PairScatter sink = out;
   const __m256d zero = _mm256_setzero_pd(), half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);
   const __m256d sign = _mm256_set1_pd(-0.0), vdt = _mm256_set1_pd(dt);
   const __m256d half_dt = _mm256_set1_pd(0.5 * dt);
-  const __m256d kn = _mm256_set1_pd(pp.kn), kt = _mm256_set1_pd(pp.kt);
-  const __m256d mu = _mm256_set1_pd(pp.friction);
-  const __m256d inv_kn = _mm256_set1_pd(pp.inv_kn), inv_kt = _mm256_set1_pd(pp.inv_kt);
-  const __m256d half_kn = _mm256_set1_pd(0.5 * pp.kn), minus_half = _mm256_set1_pd(-0.5);
+  // One material: its parameters in every lane, once; several: each lane's, per four pairs.
+  __m256d kn = _mm256_set1_pd(pp.kn), kt = _mm256_set1_pd(pp.kt);
+  __m256d mu = _mm256_set1_pd(pp.friction);
+  __m256d inv_kn = _mm256_set1_pd(pp.inv_kn), inv_kt = _mm256_set1_pd(pp.inv_kt);
+  __m256d half_kn = _mm256_set1_pd(0.5 * pp.kn);
+  const __m256d minus_half = _mm256_set1_pd(-0.5);
+  const PairParams* lane_pp[4] = {&pp, &pp, &pp, &pp};
   double diss = 0.0;
   int contacts = 0;
   for (std::size_t p = begin; p < end; p += 4) {
@@ -81,6 +91,14 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, BlockPairs& P, const Pair
       if ((p + static_cast<std::size_t>(l) >= end) || (((far_mask >> l) & 1) && !pact[at[l]]))
         far |= 1 << l;
     if (far == 0xF) continue;
+    if constexpr (!kOne) {
+      for (int l = 0; l < 4; ++l) lane_pp[l] = &table(mat[bi[l]], mat[bj[l]]);
+      kn = lanes_of(lane_pp, &PairParams::kn), kt = lanes_of(lane_pp, &PairParams::kt);
+      mu = lanes_of(lane_pp, &PairParams::friction);
+      inv_kn = lanes_of(lane_pp, &PairParams::inv_kn);
+      inv_kt = lanes_of(lane_pp, &PairParams::inv_kt);
+      half_kn = _mm256_mul_pd(half, kn);  // 0.5 * kn, as the scalar law rounds it
+    }
     const __m256d d = _mm256_sqrt_pd(d2);
     const __m256d apart = _mm256_cmp_pd(d, zero, _CMP_GT_OQ);  // coincident centres: (1, 0)
     const __m256d inv = _mm256_div_pd(one, d);
@@ -124,8 +142,8 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, BlockPairs& P, const Pair
       _mm256_store_pd(l_fn, fn);
       for (int l = 0; l < 4; ++l)
         if ((window >> l) & 1)
-          l_fn[l] = linear_cundall<kDashpot, kFriction>(pp, pcn[at[l]], l_delta[l], l_vn[l],
-                                                        l_vt[l], pft[at[l]], dt)
+          l_fn[l] = linear_cundall<kDashpot, kFriction>(*lane_pp[l], pcn[at[l]], l_delta[l],
+                                                        l_vn[l], l_vt[l], pft[at[l]], dt)
                         .fn;
       fn = _mm256_load_pd(l_fn);
     }
@@ -188,13 +206,21 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, BlockPairs& P, const Pair
 
 }  // namespace
 
-PairRange disc_disc_x4_kernel(bool dashpot, bool friction) {
+namespace {
+template <bool kOne>
+PairRange pick(bool dashpot, bool friction) {
+  if (dashpot)
+    return friction ? disc_disc_range_x4<true, true, kOne> : disc_disc_range_x4<true, false, kOne>;
+  return friction ? disc_disc_range_x4<false, true, kOne> : disc_disc_range_x4<false, false, kOne>;
+}
+}  // namespace
+
+PairRange disc_disc_x4_kernel(bool dashpot, bool friction, bool one) {
   if (!avx2_available()) return nullptr;
-  if (dashpot) return friction ? disc_disc_range_x4<true, true> : disc_disc_range_x4<true, false>;
-  return friction ? disc_disc_range_x4<false, true> : disc_disc_range_x4<false, false>;
+  return one ? pick<true>(dashpot, friction) : pick<false>(dashpot, friction);
 }
 #else
-PairRange disc_disc_x4_kernel(bool, bool) {
+PairRange disc_disc_x4_kernel(bool, bool, bool) {
   return nullptr;
 }
 #endif

@@ -16,6 +16,7 @@ PairTable mix_materials(const std::vector<Material>& mats) {
   PairTable t;
   t.n = static_cast<int>(mats.size());
   t.table.resize(static_cast<std::size_t>(t.n) * t.n);
+  t.disc_material = t.n == 1 ? 0 : -1;
   for (int a = 0; a < t.n; ++a)
     for (int b = 0; b < t.n; ++b) {
       const Material &p = mats[a], &q = mats[b];

@@ -25,7 +25,13 @@ struct PairParams {
 struct PairTable {
   int n = 0;
   std::vector<PairParams> table;  // n * n, symmetric
+  // The material of every disc, when all discs share one (the walls may differ), else -1: then
+  // every disc pair has the same parameters and the one-material kernels hoist them out of the
+  // pair loop. mix_materials sets 0 for a single material; the simulation sets it from the
+  // blocks (blocks never change material, and none is added to a built simulation).
+  int disc_material = -1;
   const PairParams& operator()(int a, int b) const { return table[a * n + b]; }
+  const PairParams& disc_pair() const { return table[disc_material * n + disc_material]; }
   bool any_damping() const;
   bool any_friction() const;
   bool any_rolling() const;
