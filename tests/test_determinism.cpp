@@ -199,3 +199,16 @@ TEST_CASE("discs of one material among walls of another, and of two: every pair 
   check_same(tallies_after(split, 2, 150), looked_up);
   omp_set_num_threads(1);
 }
+
+TEST_CASE("rolling resistance: the four-lane and scalar rolling kernels give the same run",
+          "[determinism][rolling]") {
+  Scene s = big_pile(false);
+  s.materials[0].rolling = 0.05, s.materials[0].rolling_damping = 0.3;
+  REQUIRE(setenv("SAND_SIMD", "scalar", 1) == 0);
+  const Tallies scalar = tallies_after(s, 1, 150);
+  unsetenv("SAND_SIMD");
+  REQUIRE(scalar.searches > 1);
+  check_same(tallies_after(s, 1, 150), scalar);
+  check_same(tallies_after(s, 2, 150), scalar);
+  omp_set_num_threads(1);
+}

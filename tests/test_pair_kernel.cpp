@@ -5,7 +5,8 @@
 // four kernels (dashpot or not, friction or not), on states of a cloud falling into a box
 // (lasting contacts, first touches and releases inside the step, pairs far apart), over ranges
 // of every length modulo 4. Discs of three materials: the four-lane kernel that takes each
-// pair's parameters from the table against the scalar look-up.
+// pair's parameters from the table against the scalar look-up. Rolling resistance (with its
+// dashpot): the four-lane rolling kernel against the scalar one, the springs' history too.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -34,8 +35,8 @@ struct Outcome {
 };
 
 // kLanes 1: the scalar kernel, 2: SSE2, 4: AVX2. kOne: the one-material kernels (hoisted
-// parameters); else the per-pair look-up (no two-lane kernel).
-template <bool D, bool F, int kLanes, bool kOne = true>
+// parameters); else the per-pair look-up (no two-lane kernel). kRolling: the rolling kernels.
+template <bool D, bool F, int kLanes, bool kOne = true, bool kRolling = false>
 Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t begin,
                    std::size_t end, std::int32_t own_end) {
   Outcome o;
@@ -43,13 +44,13 @@ Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t
   o.sums.assign(w.s.blocks.size(), BlockForce{});
   const PairScatter out{o.sums.data(), own_end, &o.foreign};
   if constexpr (kLanes == 4)
-    disc_disc_x4_kernel(D, F, kOne)(hot.data(), w.s.blocks.material.data(), o.pairs, w.table, w.dt,
-                                    begin, end, out, o.energy);
+    disc_disc_x4_kernel(D, F, kOne, kRolling)(hot.data(), w.s.blocks, o.pairs, w.table, w.dt, begin,
+                                              end, out, o.energy);
   else if constexpr (kLanes == 2)
     disc_disc_range_x2<D, F>(hot.data(), o.pairs, w.table, w.dt, begin, end, out, o.energy);
   else
-    disc_disc_range<D, F, kOne>(w.s.blocks, hot.data(), o.pairs, w.table, w.dt, begin, end, out,
-                                o.energy);
+    disc_disc_range<D, F, kOne, kRolling>(w.s.blocks, hot.data(), o.pairs, w.table, w.dt, begin,
+                                          end, out, o.energy);
   return o;
 }
 
@@ -57,6 +58,7 @@ void same_outcome(const Outcome& a, const Outcome& b) {
   CHECK(same_bits(a.pairs.active, b.pairs.active));
   CHECK(same_bits(a.pairs.ft, b.pairs.ft));
   CHECK(same_bits(a.pairs.fn, b.pairs.fn));
+  CHECK(same_bits(a.pairs.mr, b.pairs.mr));  // rolling springs (empty without rolling)
   CHECK(same_bits(a.sums, b.sums));
   REQUIRE(a.foreign.size() == b.foreign.size());
   for (std::size_t k = 0; k < a.foreign.size(); ++k) {
@@ -67,18 +69,18 @@ void same_outcome(const Outcome& a, const Outcome& b) {
   CHECK(a.energy.contacts == b.energy.contacts);
 }
 
-template <bool D, bool F, bool kOne = true>
+template <bool D, bool F, bool kOne = true, bool kRolling = false>
 void compare_kernels(const World& w, const std::vector<HotBlock>& hot) {
   const std::size_t np = w.s.pairs.size();
   const std::int32_t n = static_cast<std::int32_t>(w.s.blocks.size());
-  const bool x4 = disc_disc_x4_kernel(D, F, kOne) != nullptr;
+  const bool x4 = disc_disc_x4_kernel(D, F, kOne, kRolling) != nullptr;
   // Four starts: every range length modulo 4 (the lanes past the end of a range write nothing).
   for (std::size_t begin = 0; begin < 4; ++begin) {
     for (const std::int32_t own_end : {n, n / 2}) {  // n / 2: half the partners are foreign
       INFO("dashpot " << D << " friction " << F << " begin " << begin << " own_end " << own_end);
-      const Outcome a = run_kernel<D, F, 1, kOne>(w, hot, begin, np, own_end);
-      if (kOne) same_outcome(a, run_kernel<D, F, 2>(w, hot, begin, np, own_end));
-      if (x4) same_outcome(a, run_kernel<D, F, 4, kOne>(w, hot, begin, np, own_end));
+      const Outcome a = run_kernel<D, F, 1, kOne, kRolling>(w, hot, begin, np, own_end);
+      if (kOne && !kRolling) same_outcome(a, run_kernel<D, F, 2>(w, hot, begin, np, own_end));
+      if (x4) same_outcome(a, run_kernel<D, F, 4, kOne, kRolling>(w, hot, begin, np, own_end));
     }
   }
 }
@@ -172,5 +174,56 @@ TEST_CASE("the four-lane kernel for several materials equals the scalar look-up 
     compare_kernels<false, false, false>(w, hot);
   }
   CHECK(mixed > 1000);
+}
+
+TEST_CASE("the four-lane rolling kernel equals the scalar one bit for bit", "[contacts][rolling]") {
+  if (!disc_disc_x4_kernel(true, true, true, true)) {
+    WARN("no AVX2 here: the four-lane kernel is not compared");
+    return;
+  }
+  // The cloud of the first case with rolling resistance and its dashpot; then with three
+  // materials, one of them without rolling (its pairs skip the spring) and one without the
+  // dashpot.
+  for (const bool several : {false, true}) {
+    INFO((several ? "three materials" : "one material"));
+    Scene s;
+    Material m = test::material(2500, 1e5, 0.5, 0.5);
+    m.rolling = 0.1, m.rolling_damping = 0.3;
+    s.add_material(m);
+    if (several) {
+      Material plain = test::material(2000, 4e4, 0.3, 0.8), stiff = test::material(2700, 3e5, 0.7);
+      plain.name = "plain", stiff.name = "stiff", stiff.rolling = 0.2;
+      s.add_material(plain);
+      s.add_material(stiff);
+    }
+    test::polyline(s, {{0, 0.3}, {0, 0}, {0.12, 0}, {0.12, 0.3}});
+    for (int row = 0; row < 30; ++row)
+      for (int k = 0; k < 20; ++k)
+        test::disc(s, 0.004 + 0.0056 * k + 0.001 * (row % 2), 0.004 + 0.006 * row,
+                   0.0022 + 0.0003 * ((k * 7 + row * 3) % 5), {0.05 * ((k % 3) - 1.0), -0.3},
+                   several ? (k + row) % 3 : 0);
+    Simulation sim(s);
+    std::size_t springs = 0;  // pairs with a loaded rolling spring
+    for (int snapshot = 0; snapshot < 3; ++snapshot) {
+      sim.run(1500);
+      const World& w = sim.world();
+      const BlockArrays& B = w.s.blocks;
+      std::vector<HotBlock> hot(B.size());
+      for (std::size_t k = 0; k < B.size(); ++k)
+        hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+      REQUIRE(w.s.pairs.mr.size() == w.s.pairs.size());
+      for (double mr : w.s.pairs.mr) springs += mr != 0.0;
+      if (several) {
+        compare_kernels<true, true, false, true>(w, hot);
+        compare_kernels<false, true, false, true>(w, hot);
+      } else {
+        compare_kernels<true, true, true, true>(w, hot);
+        compare_kernels<true, false, true, true>(w, hot);
+        compare_kernels<false, true, true, true>(w, hot);
+        compare_kernels<false, false, true, true>(w, hot);
+      }
+    }
+    CHECK(springs > 500);
+  }
 }
 #endif

@@ -32,8 +32,8 @@ void pairs_kernel(World& w, std::size_t c, KernelEnergy& en) {
   const PairScatter out = begin_block_chunk(w, c);
   if constexpr (kLanes == 4) {  // four pairs at a time (contact/disc_disc_x4.hpp)
     static const PairRange x4 = disc_disc_x4_kernel(D, F, One);
-    x4(w.hot.data(), w.s.blocks.material.data(), w.s.pairs, w.table, w.dt, w.pair_chunk[c],
-       w.pair_chunk[c + 1], out, en);
+    x4(w.hot.data(), w.s.blocks, w.s.pairs, w.table, w.dt, w.pair_chunk[c], w.pair_chunk[c + 1],
+       out, en);
     return;
   }
 #if defined(__SSE2__)

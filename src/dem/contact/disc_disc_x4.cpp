@@ -4,7 +4,9 @@
 // go out in pair order (history, forces into the sums, the energy), as the scalar kernel writes
 // them; lanes in the window of first touch or release take the scalar law, lanes far apart
 // write nothing. Discs of several materials: each lane's parameters from the table, after the
-// lanes far apart are known (they need none), the rest the same. Only the AVX2 instructions that
+// lanes far apart are known (they need none), the rest the same. Rolling resistance: each lane's
+// rolling spring in the per-lane tail, in pair order, with the lane's values (rolling.hpp, as
+// disc_disc.hpp calls it). Only the AVX2 instructions that
 // round as their SSE2 and scalar forms do (add, sub, mul, div, sqrt, min, max, compares, blends; no
 // fused multiply-add).
 #include "contact/disc_disc_x4.hpp"
@@ -27,11 +29,36 @@ SAND_AVX2 inline __m256d lanes_of(const PairParams* const q[4], double PairParam
   return _mm256_set_pd(q[3]->*field, q[2]->*field, q[1]->*field, q[0]->*field);
 }
 
-template <bool kDashpot, bool kFriction, bool kOne>
-SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const std::uint16_t* mat, BlockPairs& P,
+// One lane's rolling spring, as disc_disc.hpp computes it: touching, the spring (and its
+// dashpot); released, its energy dissipated and the spring zeroed. Returns the energy
+// dissipated; `mi` the moment on i.
+inline double roll_lane(const PairParams& q, const BlockArrays& B, int i, int j, double ra,
+                        double rb, double rsum, double fn, double w_rel, bool touching, double& mr,
+                        double& mi, double dt) {
+  const double r_eff = ra * rb / rsum;
+  if (!touching) {
+    const double released = rolling_strain(q, r_eff, mr);
+    mr = 0.0;
+    return released;
+  }
+  double inertia_r = 0.0;
+  if (q.rolling_damping > 0.0) {
+    const double ci = 1.0 / B.inv_inertia[i] + B.mass[i] * ra * ra;
+    const double cj = 1.0 / B.inv_inertia[j] + B.mass[j] * rb * rb;
+    inertia_r = ci * cj / (ci + cj);
+  }
+  const RollingOut r = rolling_resistance(q, r_eff, fn, w_rel, mr, inertia_r, dt);
+  mr = r.spring, mi = r.moment;
+  return r.dissipated;
+}
+
+template <bool kDashpot, bool kFriction, bool kOne, bool kRolling>
+SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, BlockPairs& P,
                                   const PairTable& table, double dt, std::size_t begin,
                                   std::size_t end, const PairScatter& out, KernelEnergy& e) {
   const auto [pi, pj, pft, pfn, pcn, pact] = pair_streams(P);
+  const std::uint16_t* mat = B.material.data();
+  [[maybe_unused]] double* pmr = P.mr.data();  // rolling springs (with kRolling)
   const PairParams pp = kOne ? table.disc_pair() : PairParams{};
   const PairScatter sink = out;
   const __m256d zero = _mm256_setzero_pd(), half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);
@@ -181,6 +208,11 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const std::uint16_t* mat,
     alignas(32) double r_dis[4], r_fx[4], r_fy[4], r_ti[4], r_tj[4];
     _mm256_store_pd(r_dis, dis), _mm256_store_pd(r_fx, fx), _mm256_store_pd(r_fy, fy);
     _mm256_store_pd(r_ti, ti), _mm256_store_pd(r_tj, tj);
+    [[maybe_unused]] alignas(32) double l_ra[4], l_rb[4], l_rs[4], l_wr[4], l_fnr[4];
+    if constexpr (kRolling) {  // what each lane's rolling spring reads
+      _mm256_store_pd(l_ra, ra), _mm256_store_pd(l_rb, rb), _mm256_store_pd(l_rs, rsum);
+      _mm256_store_pd(l_wr, _mm256_sub_pd(sa, sb)), _mm256_store_pd(l_fnr, fn);
+    }
     if (far == 0) {  // the common case: all four lanes' history at once
       _mm256_storeu_pd(pft + p, ft), _mm256_storeu_pd(pfn + p, fn);
       for (int l = 0; l < 4; ++l) pact[p + static_cast<std::size_t>(l)] = (touch >> l) & 1;
@@ -195,9 +227,19 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const std::uint16_t* mat,
     for (int l = 0; l < 4; ++l) {
       if ((far >> l) & 1) continue;
       diss += r_dis[l];
+      [[maybe_unused]] double mi = 0.0;  // rolling moment on i (its opposite on j)
+      if constexpr (kRolling) {
+        const PairParams& q = *lane_pp[l];
+        if (q.rolling > 0.0)
+          diss += roll_lane(q, B, bi[l], bj[l], l_ra[l], l_rb[l], l_rs[l], l_fnr[l], l_wr[l],
+                            (touch >> l) & 1, pmr[at[l]], mi, dt);
+      }
       if (!((touch >> l) & 1)) continue;
       ++contacts;
-      sink.add(bi[l], bj[l], r_fx[l], r_fy[l], r_ti[l], r_tj[l]);
+      if constexpr (kRolling)
+        sink.add(bi[l], bj[l], r_fx[l], r_fy[l], r_ti[l] + mi, r_tj[l] - mi);
+      else
+        sink.add(bi[l], bj[l], r_fx[l], r_fy[l], r_ti[l], r_tj[l]);
     }
   }
   e.dissipated += diss;
@@ -207,20 +249,24 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const std::uint16_t* mat,
 }  // namespace
 
 namespace {
-template <bool kOne>
+template <bool kOne, bool kRolling>
 PairRange pick(bool dashpot, bool friction) {
   if (dashpot)
-    return friction ? disc_disc_range_x4<true, true, kOne> : disc_disc_range_x4<true, false, kOne>;
-  return friction ? disc_disc_range_x4<false, true, kOne> : disc_disc_range_x4<false, false, kOne>;
+    return friction ? disc_disc_range_x4<true, true, kOne, kRolling>
+                    : disc_disc_range_x4<true, false, kOne, kRolling>;
+  return friction ? disc_disc_range_x4<false, true, kOne, kRolling>
+                  : disc_disc_range_x4<false, false, kOne, kRolling>;
 }
 }  // namespace
 
-PairRange disc_disc_x4_kernel(bool dashpot, bool friction, bool one) {
+PairRange disc_disc_x4_kernel(bool dashpot, bool friction, bool one, bool rolling) {
   if (!avx2_available()) return nullptr;
-  return one ? pick<true>(dashpot, friction) : pick<false>(dashpot, friction);
+  if (rolling)
+    return one ? pick<true, true>(dashpot, friction) : pick<false, true>(dashpot, friction);
+  return one ? pick<true, false>(dashpot, friction) : pick<false, false>(dashpot, friction);
 }
 #else
-PairRange disc_disc_x4_kernel(bool, bool, bool) {
+PairRange disc_disc_x4_kernel(bool, bool, bool, bool) {
   return nullptr;
 }
 #endif

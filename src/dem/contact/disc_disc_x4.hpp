@@ -5,24 +5,26 @@
 // Only this kernel is compiled for AVX2, by a function attribute (simd_avx2.hpp).
 #pragma once
 #include <cstddef>
-#include <cstdint>
 
 namespace dem {
 
+struct BlockArrays;
 struct HotBlock;
 struct BlockPairs;
 struct PairTable;
 struct PairScatter;
 struct KernelEnergy;
 
-// `material`: the blocks' materials (read only by the kernel for several materials).
-using PairRange = void (*)(const HotBlock* hot, const std::uint16_t* material, BlockPairs& pairs,
+// B: the blocks (their materials read by the kernel for several materials, masses and inertias
+// by the rolling kernel with a rolling dashpot).
+using PairRange = void (*)(const HotBlock* hot, const BlockArrays& B, BlockPairs& pairs,
                            const PairTable& table, double dt, std::size_t begin, std::size_t end,
                            const PairScatter& out, KernelEnergy& e);
 
 // The four-lane kernel, or nullptr where this processor lacks AVX2 (simd.hpp: avx2_available;
 // the contact stage picks by simd_lanes). `one`: every disc of one material (pair_params.hpp:
-// disc_material), its parameters hoisted; else each pair's from the table.
-PairRange disc_disc_x4_kernel(bool dashpot, bool friction, bool one);
+// disc_material), its parameters hoisted; else each pair's from the table. `rolling`: with
+// rolling resistance (contact/rolling.hpp; the scalar kernel's arithmetic, lane by lane).
+PairRange disc_disc_x4_kernel(bool dashpot, bool friction, bool one, bool rolling = false);
 
 }  // namespace dem
