@@ -212,3 +212,15 @@ TEST_CASE("rolling resistance: the four-lane and scalar rolling kernels give the
   check_same(tallies_after(s, 2, 150), scalar);
   omp_set_num_threads(1);
 }
+
+TEST_CASE("rolling, cohesion, polygons and effects: the four-lane and scalar kernels, same run",
+          "[determinism]") {
+  const Scene s = big_pile(true);
+  REQUIRE(setenv("SAND_SIMD", "scalar", 1) == 0);
+  const Tallies scalar = tallies_after(s, 1, 150);
+  unsetenv("SAND_SIMD");
+  REQUIRE(scalar.searches > 1);
+  check_same(tallies_after(s, 1, 150), scalar);
+  check_same(tallies_after(s, 2, 150), scalar);
+  omp_set_num_threads(1);
+}

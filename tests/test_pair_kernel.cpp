@@ -7,6 +7,7 @@
 // of every length modulo 4. Discs of three materials: the four-lane kernel that takes each
 // pair's parameters from the table against the scalar look-up. Rolling resistance (with its
 // dashpot): the four-lane rolling kernel against the scalar one, the springs' history too.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -36,7 +37,8 @@ struct Outcome {
 
 // kLanes 1: the scalar kernel, 2: SSE2, 4: AVX2. kOne: the one-material kernels (hoisted
 // parameters); else the per-pair look-up (no two-lane kernel). kRolling: the rolling kernels.
-template <bool D, bool F, int kLanes, bool kOne = true, bool kRolling = false>
+template <bool D, bool F, int kLanes, bool kOne = true, bool kRolling = false,
+          bool kCohesion = false>
 Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t begin,
                    std::size_t end, std::int32_t own_end) {
   Outcome o;
@@ -44,13 +46,13 @@ Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t
   o.sums.assign(w.s.blocks.size(), BlockForce{});
   const PairScatter out{o.sums.data(), own_end, &o.foreign};
   if constexpr (kLanes == 4)
-    disc_disc_x4_kernel(D, F, kOne, kRolling)(hot.data(), w.s.blocks, o.pairs, w.table, w.dt, begin,
-                                              end, out, o.energy);
+    disc_disc_x4_kernel(D, F, kOne, kRolling, kCohesion)(hot.data(), w.s.blocks, o.pairs, w.table,
+                                                         w.dt, begin, end, out, o.energy);
   else if constexpr (kLanes == 2)
     disc_disc_range_x2<D, F>(hot.data(), o.pairs, w.table, w.dt, begin, end, out, o.energy);
   else
-    disc_disc_range<D, F, kOne, kRolling>(w.s.blocks, hot.data(), o.pairs, w.table, w.dt, begin,
-                                          end, out, o.energy);
+    disc_disc_range<D, F, kOne, kRolling, kCohesion>(w.s.blocks, hot.data(), o.pairs, w.table, w.dt,
+                                                     begin, end, out, o.energy);
   return o;
 }
 
@@ -69,18 +71,20 @@ void same_outcome(const Outcome& a, const Outcome& b) {
   CHECK(a.energy.contacts == b.energy.contacts);
 }
 
-template <bool D, bool F, bool kOne = true, bool kRolling = false>
+template <bool D, bool F, bool kOne = true, bool kRolling = false, bool kCohesion = false>
 void compare_kernels(const World& w, const std::vector<HotBlock>& hot) {
   const std::size_t np = w.s.pairs.size();
   const std::int32_t n = static_cast<std::int32_t>(w.s.blocks.size());
-  const bool x4 = disc_disc_x4_kernel(D, F, kOne, kRolling) != nullptr;
+  const bool x4 = disc_disc_x4_kernel(D, F, kOne, kRolling, kCohesion) != nullptr;
+  constexpr bool kEffects = kRolling || kCohesion;
   // Four starts: every range length modulo 4 (the lanes past the end of a range write nothing).
   for (std::size_t begin = 0; begin < 4; ++begin) {
     for (const std::int32_t own_end : {n, n / 2}) {  // n / 2: half the partners are foreign
       INFO("dashpot " << D << " friction " << F << " begin " << begin << " own_end " << own_end);
-      const Outcome a = run_kernel<D, F, 1, kOne, kRolling>(w, hot, begin, np, own_end);
-      if (kOne && !kRolling) same_outcome(a, run_kernel<D, F, 2>(w, hot, begin, np, own_end));
-      if (x4) same_outcome(a, run_kernel<D, F, 4, kOne, kRolling>(w, hot, begin, np, own_end));
+      const Outcome a = run_kernel<D, F, 1, kOne, kRolling, kCohesion>(w, hot, begin, np, own_end);
+      if (kOne && !kEffects) same_outcome(a, run_kernel<D, F, 2>(w, hot, begin, np, own_end));
+      if (x4)
+        same_outcome(a, run_kernel<D, F, 4, kOne, kRolling, kCohesion>(w, hot, begin, np, own_end));
     }
   }
 }
@@ -224,6 +228,66 @@ TEST_CASE("the four-lane rolling kernel equals the scalar one bit for bit", "[co
       }
     }
     CHECK(springs > 500);
+  }
+}
+
+TEST_CASE("the four-lane cohesion kernel equals the scalar one bit for bit",
+          "[contacts][cohesion]") {
+  if (!disc_disc_x4_kernel(true, true, true, false, true)) {
+    WARN("no AVX2 here: the four-lane kernel is not compared");
+    return;
+  }
+  // The cloud of the first case with bonds (C = 1 N, a disc weighs ~0.01 N), alone and with
+  // rolling resistance; then three materials, one not cohesive. The upper half of the bonded
+  // pile is then pulled up: bonds in tension, bonds that break.
+  for (const bool several : {false, true}) {
+    INFO((several ? "three materials" : "one material"));
+    Scene s;
+    Material m = test::material(2500, 1e5, 0.5, 0.5);
+    m.cohesion = 1.0, m.rolling = 0.1;
+    s.add_material(m);
+    if (several) {
+      Material plain = test::material(2000, 4e4, 0.3, 0.8), strong = test::material(2700, 3e5, 0.7);
+      plain.name = "plain", strong.name = "strong", strong.cohesion = 2.0;
+      s.add_material(plain);
+      s.add_material(strong);
+    }
+    test::polyline(s, {{0, 0.3}, {0, 0}, {0.12, 0}, {0.12, 0.3}});
+    for (int row = 0; row < 30; ++row)
+      for (int k = 0; k < 20; ++k)
+        test::disc(s, 0.004 + 0.0056 * k + 0.001 * (row % 2), 0.004 + 0.006 * row,
+                   0.0022 + 0.0003 * ((k * 7 + row * 3) % 5), {0.05 * ((k % 3) - 1.0), -0.3},
+                   several ? (k + row) % 3 : 0);
+    Simulation sim(s);
+    int pulling = 0;  // bonds in tension: the law only a bond has
+    for (int snapshot = 0; snapshot < 6; ++snapshot) {
+      if (snapshot == 3) {  // the upper half of the bonded pile pulled up: bonds stretch, break
+        BlockArrays& B = sim.world().s.blocks;
+        std::vector<double> y = B.y;
+        std::nth_element(y.begin(), y.begin() + y.size() / 2, y.end());
+        for (std::size_t k = 0; k < B.size(); ++k)
+          if (B.y[k] > y[y.size() / 2]) B.vy[k] += 0.3;
+      }
+      sim.run(snapshot < 3 ? 1000 : 5);
+      const World& w = sim.world();
+      const BlockArrays& B = w.s.blocks;
+      std::vector<HotBlock> hot(B.size());
+      for (std::size_t k = 0; k < B.size(); ++k)
+        hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+      for (std::size_t p = 0; p < w.s.pairs.size(); ++p)
+        pulling += w.s.pairs.active[p] && w.s.pairs.fn[p] < 0.0;
+      if (several) {
+        compare_kernels<true, true, false, false, true>(w, hot);
+        compare_kernels<true, true, false, true, true>(w, hot);
+      } else {
+        compare_kernels<true, true, true, false, true>(w, hot);
+        compare_kernels<true, false, true, false, true>(w, hot);
+        compare_kernels<false, true, true, false, true>(w, hot);
+        compare_kernels<false, false, true, false, true>(w, hot);
+        compare_kernels<true, true, true, true, true>(w, hot);
+      }
+    }
+    CHECK(pulling > 50);
   }
 }
 #endif

@@ -6,7 +6,8 @@
 // write nothing. Discs of several materials: each lane's parameters from the table, after the
 // lanes far apart are known (they need none), the rest the same. Rolling resistance: each lane's
 // rolling spring in the per-lane tail, in pair order, with the lane's values (rolling.hpp, as
-// disc_disc.hpp calls it). Only the AVX2 instructions that
+// disc_disc.hpp calls it). Cohesion: the lanes of a bond take cohesion.hpp's law and energy in
+// the lanes too, blended in by lane. Only the AVX2 instructions that
 // round as their SSE2 and scalar forms do (add, sub, mul, div, sqrt, min, max, compares, blends; no
 // fused multiply-add).
 #include "contact/disc_disc_x4.hpp"
@@ -22,6 +23,12 @@ namespace {
 
 SAND_AVX2 inline __m256d blend4(__m256d mask, __m256d a, __m256d b) {  // mask ? a : b
   return _mm256_blendv_pd(b, a, mask);
+}
+
+// All ones in lane l where bit l of `bits` is set.
+SAND_AVX2 inline __m256d lane_mask(int bits) {
+  const __m256i b = _mm256_set1_epi64x(bits), lanes = _mm256_set_epi64x(8, 4, 2, 1);
+  return _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(b, lanes), lanes));
 }
 
 // Four lanes of one parameter: `field` of each lane's pair parameters.
@@ -52,7 +59,7 @@ inline double roll_lane(const PairParams& q, const BlockArrays& B, int i, int j,
   return r.dissipated;
 }
 
-template <bool kDashpot, bool kFriction, bool kOne, bool kRolling>
+template <bool kDashpot, bool kFriction, bool kOne, bool kRolling, bool kCohesion>
 SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, BlockPairs& P,
                                   const PairTable& table, double dt, std::size_t begin,
                                   std::size_t end, const PairScatter& out, KernelEnergy& e) {
@@ -163,7 +170,12 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
       lasting = _mm256_movemask_pd(_mm256_cmp_pd(delta, h, _CMP_GE_OQ));
       fn = _mm256_mul_pd(kn, delta);
     }
-    if (const int window = ~lasting & ~far & 0xF) {
+    // Cohesion: bit l, lane l is a bond (touching at the last evaluation, of a cohesive pair).
+    int bonded = 0;
+    if constexpr (kCohesion)
+      for (int l = 0; l < 4; ++l)
+        if (!((far >> l) & 1) && pact[at[l]] && lane_pp[l]->cohesion > 0.0) bonded |= 1 << l;
+    if (const int window = ~lasting & ~far & ~bonded & 0xF) {
       alignas(32) double l_delta[4], l_vn[4], l_vt[4], l_fn[4];
       _mm256_store_pd(l_delta, delta), _mm256_store_pd(l_vn, vn), _mm256_store_pd(l_vt, vt);
       _mm256_store_pd(l_fn, fn);
@@ -181,7 +193,7 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
       // std::max(-cap, std::min(ft, cap)) as in disc_disc_x2.hpp: MINPD(cap, ft), MAXPD(m, -cap).
       ft = _mm256_max_pd(_mm256_min_pd(cap, trial), _mm256_xor_pd(cap, sign));
     }
-    const __m256d touching =
+    __m256d touching =
         _mm256_or_pd(_mm256_cmp_pd(fn, zero, _CMP_GT_OQ), _mm256_cmp_pd(delta, zero, _CMP_GT_OQ));
     fn = _mm256_and_pd(touching, fn), ft = _mm256_and_pd(touching, ft);  // released: both 0
     // contact_dissipation, term by term in the same order.
@@ -200,6 +212,45 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
               _mm256_mul_pd(_mm256_mul_pd(half, _mm256_sub_pd(_mm256_mul_pd(ft, ft),
                                                               _mm256_mul_pd(ft_old, ft_old))),
                             inv_kt)));
+    if constexpr (kCohesion) {
+      if (bonded) {  // cohesive_law and cohesive_dissipation in every lane, kept where bonded
+        const __m256d c =
+            kOne ? _mm256_set1_pd(pp.cohesion) : lanes_of(lane_pp, &PairParams::cohesion);
+        __m256d fb = _mm256_mul_pd(kn, delta);
+        if constexpr (kDashpot) fb = _mm256_sub_pd(fb, _mm256_mul_pd(cn, vn));
+        // It holds unless fb < -C (so a NaN holds, as in the scalar test).
+        const __m256d holds = _mm256_cmp_pd(fb, _mm256_xor_pd(c, sign), _CMP_NLT_UQ);
+        __m256d tb = zero;
+        if constexpr (kFriction) {
+          const __m256d trial = _mm256_sub_pd(ft_old, _mm256_mul_pd(_mm256_mul_pd(kt, vt), vdt));
+          const __m256d cap = _mm256_mul_pd(mu, _mm256_add_pd(fb, c));
+          // |ft| > cap ? copysign(cap, ft) : ft
+          const __m256d capped =
+              _mm256_or_pd(_mm256_andnot_pd(sign, cap), _mm256_and_pd(sign, trial));
+          tb = blend4(_mm256_cmp_pd(_mm256_andnot_pd(sign, trial), cap, _CMP_GT_OQ), capped, trial);
+        }
+        fb = _mm256_and_pd(holds, fb), tb = _mm256_and_pd(holds, tb);  // broken: both 0
+        const __m256d d_from = _mm256_sub_pd(delta, dd);
+        const __m256d e_new =
+            _mm256_and_pd(holds, _mm256_mul_pd(_mm256_mul_pd(half_kn, delta), delta));
+        __m256d db = _mm256_sub_pd(
+            _mm256_add_pd(_mm256_mul_pd(_mm256_mul_pd(half, _mm256_add_pd(fn_old, fb)), dd),
+                          _mm256_mul_pd(_mm256_mul_pd(half_kn, d_from), d_from)),
+            e_new);
+        if constexpr (kFriction)
+          db = _mm256_add_pd(
+              db,
+              _mm256_sub_pd(
+                  _mm256_mul_pd(
+                      _mm256_mul_pd(_mm256_mul_pd(minus_half, _mm256_add_pd(ft_old, tb)), vt), vdt),
+                  _mm256_mul_pd(_mm256_mul_pd(half, _mm256_sub_pd(_mm256_mul_pd(tb, tb),
+                                                                  _mm256_mul_pd(ft_old, ft_old))),
+                                inv_kt)));
+        const __m256d is_bond = lane_mask(bonded);
+        fn = blend4(is_bond, fb, fn), ft = blend4(is_bond, tb, ft);
+        dis = blend4(is_bond, db, dis), touching = blend4(is_bond, holds, touching);
+      }
+    }
     const __m256d fx = _mm256_sub_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, ny));
     const __m256d fy = _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, nx));
     const __m256d ti = _mm256_mul_pd(_mm256_xor_pd(li, sign), ft);
@@ -249,24 +300,31 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
 }  // namespace
 
 namespace {
-template <bool kOne, bool kRolling>
+template <bool kOne, bool kRolling, bool kCohesion>
 PairRange pick(bool dashpot, bool friction) {
   if (dashpot)
-    return friction ? disc_disc_range_x4<true, true, kOne, kRolling>
-                    : disc_disc_range_x4<true, false, kOne, kRolling>;
-  return friction ? disc_disc_range_x4<false, true, kOne, kRolling>
-                  : disc_disc_range_x4<false, false, kOne, kRolling>;
+    return friction ? disc_disc_range_x4<true, true, kOne, kRolling, kCohesion>
+                    : disc_disc_range_x4<true, false, kOne, kRolling, kCohesion>;
+  return friction ? disc_disc_range_x4<false, true, kOne, kRolling, kCohesion>
+                  : disc_disc_range_x4<false, false, kOne, kRolling, kCohesion>;
+}
+template <bool kRolling, bool kCohesion>
+PairRange pick(bool dashpot, bool friction, bool one) {
+  return one ? pick<true, kRolling, kCohesion>(dashpot, friction)
+             : pick<false, kRolling, kCohesion>(dashpot, friction);
 }
 }  // namespace
 
-PairRange disc_disc_x4_kernel(bool dashpot, bool friction, bool one, bool rolling) {
+PairRange disc_disc_x4_kernel(bool dashpot, bool friction, bool one, bool rolling, bool cohesion) {
   if (!avx2_available()) return nullptr;
   if (rolling)
-    return one ? pick<true, true>(dashpot, friction) : pick<false, true>(dashpot, friction);
-  return one ? pick<true, false>(dashpot, friction) : pick<false, false>(dashpot, friction);
+    return cohesion ? pick<true, true>(dashpot, friction, one)
+                    : pick<true, false>(dashpot, friction, one);
+  return cohesion ? pick<false, true>(dashpot, friction, one)
+                  : pick<false, false>(dashpot, friction, one);
 }
 #else
-PairRange disc_disc_x4_kernel(bool, bool, bool, bool) {
+PairRange disc_disc_x4_kernel(bool, bool, bool, bool, bool) {
   return nullptr;
 }
 #endif

@@ -15,11 +15,11 @@ void pairs_kernel(World& w, std::size_t c, KernelEnergy& en) {
   disc_disc_range<D, F, One, R, C>(w.s.blocks, w.hot.data(), w.s.pairs, w.table, w.dt,
                                    w.pair_chunk[c], w.pair_chunk[c + 1], out, en);
 }
-// Rolling resistance without cohesion, four pairs at a time (contact/disc_disc_x4.hpp).
-template <bool D, bool F, bool One>
-void rolling_pairs_x4(World& w, std::size_t c, KernelEnergy& en) {
+// Rolling resistance, cohesion or both, four pairs at a time (contact/disc_disc_x4.hpp).
+template <bool D, bool F, bool One, bool R, bool C>
+void effect_pairs_x4(World& w, std::size_t c, KernelEnergy& en) {
   const PairScatter out = begin_block_chunk(w, c);
-  static const PairRange x4 = disc_disc_x4_kernel(D, F, One, true);
+  static const PairRange x4 = disc_disc_x4_kernel(D, F, One, R, C);
   x4(w.hot.data(), w.s.blocks, w.s.pairs, w.table, w.dt, w.pair_chunk[c], w.pair_chunk[c + 1], out,
      en);
 }
@@ -29,11 +29,9 @@ void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {
 }
 template <bool D, bool F, bool R, bool C>
 EffectKernels pick(bool one) {
-  if constexpr (R && !C) {  // the widest loop for rolling alone (simd.hpp: simd_lanes)
-    if (simd_lanes() == 4)
-      return {one ? rolling_pairs_x4<D, F, true> : rolling_pairs_x4<D, F, false>,
-              walls_kernel<D, F, R, C>};
-  }
+  if (simd_lanes() == 4)  // the widest loop (simd.hpp: simd_lanes)
+    return {one ? effect_pairs_x4<D, F, true, R, C> : effect_pairs_x4<D, F, false, R, C>,
+            walls_kernel<D, F, R, C>};
   return {one ? pairs_kernel<D, F, true, R, C> : pairs_kernel<D, F, false, R, C>,
           walls_kernel<D, F, R, C>};
 }

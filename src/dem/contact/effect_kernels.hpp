@@ -1,6 +1,7 @@
 // The disc kernels with rolling resistance and/or cohesion (contact/rolling.hpp,
 // contact/cohesion.hpp), picked once when the pipeline is built, only for a scene whose
-// materials ask for them. A scene without either never instantiates or runs this code.
+// materials ask for them. A scene without either never instantiates or runs this code. The disc
+// pairs go four at a time where the processor has AVX2 (disc_disc_x4.hpp), else scalar.
 #pragma once
 #include <cstddef>
 
