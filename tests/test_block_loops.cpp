@@ -3,9 +3,10 @@
 // scalar loops give: the drift (integrate/drift_blocks.hpp: velocities, positions, angles, the
 // packed records, the largest speed), the kick stage's loop (integrate/kick_blocks.hpp) and the
 // force gather with or without gravity and the kick (contact/force_gather.hpp: forces,
-// velocities), over ranges of every length starting anywhere, with blocks that touch walls (the
-// gather's scalar fallback) at even and odd places, and with values that are not finite, which
-// every path must report.
+// velocities), the damping loops (effects/damping_blocks.hpp: forces and the power absorbed,
+// four lanes against scalar), over ranges of every length starting anywhere, with blocks that touch
+// walls (the gather's scalar fallback) at even and odd places, and with values that are not finite,
+// which every path must report.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "contact/force_gather.hpp"
+#include "effects/damping_blocks.hpp"
 #include "integrate/drift_blocks.hpp"
 #include "integrate/kick_blocks.hpp"
 #include "world.hpp"
@@ -316,4 +318,84 @@ TEST_CASE("kick: two lanes give the scalar loop's bits and report what is not fi
       REQUIRE(kick_blocks<false>(s.kick_arrays(), 1e-6, 0, 9));
     }
   }
+}
+
+TEST_CASE("kick: four lanes (AVX2) give the scalar loop's bits and report what is not finite",
+          "[loops]") {
+  const KickRange x4 = kick_blocks_x4_kernel();
+  if (!x4) {
+    WARN("no AVX2 here: the four-lane kick is not compared");
+    return;
+  }
+  for (std::size_t n : {0, 1, 2, 3, 4, 5, 7, 36, 37, 1001}) {
+    for (const Range& r : ranges_of(n)) {
+      DriftData a(n, 41u + static_cast<unsigned>(n)), s(n, 41u + static_cast<unsigned>(n));
+      INFO("n " << n << " range " << r.b << "-" << r.e);
+      REQUIRE(!x4(a.kick_arrays(), 1e-6, r.b, r.e));
+      REQUIRE(!kick_blocks<false>(s.kick_arrays(), 1e-6, r.b, r.e));
+      REQUIRE(a.same(s));
+    }
+  }
+  for (std::size_t at : {std::size_t{0}, std::size_t{3}, std::size_t{6}, std::size_t{8}}) {
+    for (int part = 0; part < 3; ++part) {  // in the four lanes, and in the blocks left over
+      DriftData a(9, 4);
+      double* fa[3] = {a.fx.data(), a.fy.data(), a.tq.data()};
+      fa[part][at] = std::numeric_limits<double>::quiet_NaN();
+      INFO("block " << at << " part " << part);
+      REQUIRE(x4(a.kick_arrays(), 1e-6, 0, 9));
+    }
+  }
+}
+
+namespace {
+// Blocks for the damping loops: forces, velocities (some exactly zero: sign 0), masses and
+// inertias (some inertias zero: the viscous torque's guard).
+BlockArrays damping_blocks(std::size_t n, unsigned seed) {
+  std::mt19937 g(seed);
+  BlockArrays B;
+  B.resize(n);
+  B.fx = draw(g, n, -1.0, 1.0), B.fy = draw(g, n, -1.0, 1.0), B.torque = draw(g, n, -1e-3, 1e-3);
+  B.vx = draw(g, n, -3.0, 3.0), B.vy = draw(g, n, -3.0, 3.0), B.spin = draw(g, n, -50.0, 50.0);
+  B.mass = draw(g, n, 2e-3, 2e-2), B.inv_inertia = draw(g, n, 1e7, 1e9);
+  for (std::size_t k = 0; k < n; ++k) {
+    B.inv_mass[k] = 1.0 / B.mass[k];
+    if (k % 5 == 1) B.vx[k] = 0.0;
+    if (k % 7 == 2) B.vy[k] = 0.0, B.spin[k] = -0.0;
+    if (k % 6 == 3) B.inv_inertia[k] = 0.0;
+  }
+  return B;
+}
+bool same_forces(const BlockArrays& a, const BlockArrays& b) {
+  return same_bits(a.fx, b.fx) && same_bits(a.fy, b.fy) && same_bits(a.torque, b.torque);
+}
+}  // namespace
+
+TEST_CASE("damping: four lanes (AVX2) give the scalar loops' forces and power, bit for bit",
+          "[loops][effects]") {
+  const DampRange local = local_damping_x4_kernel(), viscous = viscous_damping_x4_kernel();
+  if (!local || !viscous) {
+    WARN("no AVX2 here: the four-lane damping loops are not compared");
+    return;
+  }
+  for (std::size_t n : {0, 1, 2, 3, 4, 5, 7, 36, 37, 1001}) {
+    for (const Range& r : ranges_of(n)) {
+      INFO("n " << n << " range " << r.b << "-" << r.e);
+      BlockArrays a = damping_blocks(n, 51u + static_cast<unsigned>(n)), s = a;
+      const double pa = local(DampArrays(a), 0.7, 1e-6, r.b, r.e);
+      const double ps = local_damping_blocks(DampArrays(s), 0.7, 1e-6, r.b, r.e);
+      REQUIRE(std::memcmp(&pa, &ps, sizeof(double)) == 0);
+      REQUIRE(same_forces(a, s));
+      if (r.e > r.b) REQUIRE(pa > 0.0);  // local damping absorbs power
+      BlockArrays va = damping_blocks(n, 61u + static_cast<unsigned>(n)), vs = va;
+      const double qa = viscous(DampArrays(va), 5.0, 1e-6, r.b, r.e);
+      const double qs = viscous_damping_blocks(DampArrays(vs), 5.0, 1e-6, r.b, r.e);
+      REQUIRE(std::memcmp(&qa, &qs, sizeof(double)) == 0);
+      REQUIRE(same_forces(va, vs));
+    }
+  }
+  // A force that is not finite reaches the power on both paths.
+  BlockArrays a = damping_blocks(9, 7), s = a;
+  a.fx[2] = s.fx[2] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(std::isnan(local(DampArrays(a), 0.7, 1e-6, 0, 9)));
+  CHECK(std::isnan(local_damping_blocks(DampArrays(s), 0.7, 1e-6, 0, 9)));
 }

@@ -224,3 +224,20 @@ TEST_CASE("rolling, cohesion, polygons and effects: the four-lane and scalar ker
   check_same(tallies_after(s, 2, 150), scalar);
   omp_set_num_threads(1);
 }
+
+TEST_CASE("viscous and adaptive damping: the four-lane and scalar loops give the same run",
+          "[determinism][effects]") {
+  for (const DampingKind kind : {DampingKind::Viscous, DampingKind::Adaptive}) {
+    Scene s = big_pile(false);
+    s.settings.damping = kind;
+    s.settings.damping_value = kind == DampingKind::Viscous ? 5.0 : 0.5;
+    INFO((kind == DampingKind::Viscous ? "viscous" : "adaptive"));
+    REQUIRE(setenv("SAND_SIMD", "scalar", 1) == 0);
+    const Tallies scalar = tallies_after(s, 1, 150);
+    unsetenv("SAND_SIMD");
+    REQUIRE(scalar.dissipated > 0.0);
+    check_same(tallies_after(s, 1, 150), scalar);
+    check_same(tallies_after(s, 2, 150), scalar);
+  }
+  omp_set_num_threads(1);
+}

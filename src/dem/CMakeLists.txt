@@ -22,12 +22,14 @@ add_library(sand_dem STATIC
   contact/force_stage.cpp
   contact/force_gather_x4.cpp
   effects/damping.cpp
+  effects/damping_x4.cpp
   effects/wall_motion.cpp
   effects/fluid.cpp
   model/effects_check.cpp
   contact/effect_kernels.cpp
   integrate/leapfrog.cpp
   integrate/drift_blocks_x4.cpp
+  integrate/kick_blocks_x4.cpp
   block_ranges.cpp
   probe/energy.cpp
   probe/cost_estimate.cpp

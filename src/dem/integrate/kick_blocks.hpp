@@ -41,4 +41,8 @@ bool kick_blocks(const KickArrays a, double h, std::size_t b, std::size_t e) {
   return bad;
 }
 
+// The kick four blocks at a time (integrate/kick_blocks_x4.cpp, AVX2): the same bits as
+// kick_blocks; nullptr where the processor lacks AVX2 (KickStage picks by simd.hpp's simd_lanes).
+KickRange kick_blocks_x4_kernel();
+
 }  // namespace dem

@@ -93,6 +93,8 @@ void DriftStage::run(World& w) {
   if (!std::isfinite(sum)) throw_if_not_finite(w);  // the step's number, as the kick would name it
 }
 
+KickStage::KickStage() : x4_(simd_lanes() >= 4 ? kick_blocks_x4_kernel() : nullptr) {}
+
 void KickStage::run(World& w) {
   BlockArrays& B = w.s.blocks;
   const KickArrays arrays{B.vx.data(), B.vy.data(),     B.spin.data(),     B.fx.data(),
@@ -102,7 +104,9 @@ void KickStage::run(World& w) {
   const BlockRanges ranges = block_ranges(w);
 #pragma omp parallel num_threads(ranges.count) reduction(| : bad) if (ranges.count > 1)
   for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
-                [&](std::size_t b, std::size_t e) { bad |= kick_blocks<true>(arrays, h, b, e); });
+                [&](std::size_t b, std::size_t e) {
+                  bad |= x4_ ? x4_(arrays, h, b, e) : kick_blocks<true>(arrays, h, b, e);
+                });
   if (bad) throw_if_not_finite(w);
 }
 

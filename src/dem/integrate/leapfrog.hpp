@@ -26,6 +26,9 @@ struct DriftArrays;  // integrate/drift_blocks.hpp
 // A drift loop over blocks [b, e) (integrate/drift_blocks.hpp).
 using DriftRange = void (*)(const DriftArrays a, double h, double dt, std::size_t b, std::size_t e,
                             double& vmax2, double& sum);
+struct KickArrays;  // integrate/kick_blocks.hpp
+// A kick loop over blocks [b, e); true when a value it left is not finite.
+using KickRange = bool (*)(const KickArrays a, double h, std::size_t b, std::size_t e);
 
 // True when all three are finite: x - x is 0 for finite x and NaN otherwise, so one test of the
 // sum covers NaN and infinity.
@@ -88,9 +91,13 @@ class DriftStage final : public Stage {
 
 class KickStage final : public Stage {
  public:
+  KickStage();  // picks the loop's width (simd.hpp: simd_lanes)
   const char* name() const override { return "kick"; }
   const char* category() const override { return "integration"; }
   void run(World& w) override;
+
+ private:
+  KickRange x4_ = nullptr;  // the four-lane loop, or nullptr: the two-lane loop
 };
 
 }  // namespace dem
