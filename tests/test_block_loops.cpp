@@ -16,6 +16,7 @@
 
 #include "contact/force_gather.hpp"
 #include "effects/damping_blocks.hpp"
+#include "effects/fluid_blocks.hpp"
 #include "integrate/drift_blocks.hpp"
 #include "integrate/kick_blocks.hpp"
 #include "world.hpp"
@@ -398,4 +399,61 @@ TEST_CASE("damping: four lanes (AVX2) give the scalar loops' forces and power, b
   a.fx[2] = s.fx[2] = std::numeric_limits<double>::quiet_NaN();
   CHECK(std::isnan(local(DampArrays(a), 0.7, 1e-6, 0, 9)));
   CHECK(std::isnan(local_damping_blocks(DampArrays(s), 0.7, 1e-6, 0, 9)));
+}
+
+namespace {
+// Discs around a fluid's surface (level 0.5): wholly under, cut by it, above; velocities and
+// spins random. `poison` puts a NaN height at block 6 (neither under nor above).
+struct FluidData {
+  std::vector<double> r, x, y, vx, vy, om, fx, fy, tq, diss, work;
+  std::vector<std::int32_t> shape;
+  FluidData(std::size_t n, unsigned seed, bool poison = false) {
+    std::mt19937 g(seed);
+    r = draw(g, n, 8e-4, 1.2e-3), x = draw(g, n, 0.0, 1.0), y = draw(g, n, 0.49, 0.51);
+    for (std::size_t k = 0; k < n; ++k)
+      if (k % 3 == 0) y[k] -= 0.2;  // most groups of four wholly under
+    vx = draw(g, n, -1.0, 1.0), vy = draw(g, n, -1.0, 1.0), om = draw(g, n, -50.0, 50.0);
+    fx = draw(g, n, -1.0, 1.0), fy = draw(g, n, -1.0, 1.0), tq = draw(g, n, -1e-3, 1e-3);
+    diss.assign(n, 0.0), work.assign(n, 0.0), shape.assign(n, -1);
+    if (poison && n > 6) y[6] = std::numeric_limits<double>::quiet_NaN();
+  }
+  FluidArrays arrays() {
+    FluidArrays a{};
+    a.rad = r.data(), a.x = x.data(), a.y = y.data(), a.vx = vx.data(), a.vy = vy.data();
+    a.spin = om.data(), a.shape = shape.data(), a.fx = fx.data(), a.fy = fy.data();
+    a.tq = tq.data(), a.diss = diss.data(), a.work = work.data();
+    a.g = {0.0, -9.81}, a.vf = {0.3, 0.0}, a.rho = 1000.0, a.level = 0.5;
+    a.quad = 0.5 * 1000.0 * 0.47 * 0.01, a.lin = 0.02, a.L = 0.01, a.dt = 1e-6;
+    return a;
+  }
+  bool same(const FluidData& o) const {
+    return same_bits(fx, o.fx) && same_bits(fy, o.fy) && same_bits(tq, o.tq) &&
+           same_bits(diss, o.diss) && same_bits(work, o.work);
+  }
+};
+}  // namespace
+
+TEST_CASE("pore fluid: four lanes (AVX2) give the scalar loop's bits", "[loops][effects]") {
+  const FluidRange x4 = fluid_blocks_x4_kernel();
+  if (!x4) {
+    WARN("no AVX2 here: the four-lane fluid loop is not compared");
+    return;
+  }
+  int under = 0, cut = 0;
+  for (const bool poison : {false, true})
+    for (std::size_t n : {0, 1, 2, 3, 4, 5, 7, 36, 37, 1001}) {
+      for (const Range& rg : ranges_of(n)) {
+        INFO("n " << n << " range " << rg.b << "-" << rg.e << " poison " << poison);
+        FluidData a(n, 71u + static_cast<unsigned>(n), poison), s = a;
+        x4(a.arrays(), rg.b, rg.e);
+        fluid_blocks(s.arrays(), rg.b, rg.e);
+        REQUIRE(a.same(s));
+        for (std::size_t k = rg.b; k < rg.e; ++k) {
+          under += s.y[k] + s.r[k] <= 0.5;
+          cut += std::abs(s.y[k] - 0.5) < s.r[k];
+        }
+      }
+    }
+  CHECK(under > 1000);  // the lanes' case
+  CHECK(cut > 100);     // fluid_block's
 }

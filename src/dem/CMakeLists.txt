@@ -25,6 +25,7 @@ add_library(sand_dem STATIC
   effects/damping_x4.cpp
   effects/wall_motion.cpp
   effects/fluid.cpp
+  effects/fluid_x4.cpp
   model/effects_check.cpp
   contact/effect_kernels.cpp
   integrate/leapfrog.cpp

@@ -1,10 +1,13 @@
 #include "effects/fluid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "effects/fluid_blocks.hpp"
 #include "geometry/polygon.hpp"
 #include "parallel.hpp"
+#include "simd.hpp"
 #include "world.hpp"
 
 namespace dem {
@@ -16,12 +19,7 @@ double submerged_disc_area(double r, double h) {
   return r * r * std::acos(c / r) - c * std::sqrt(h * (2.0 * r - h));
 }
 
-namespace {
 // Area and centroid of a convex polygon's part below y = level (Sutherland-Hodgman).
-struct Clipped {
-  double area = 0.0;
-  Vec2 centroid;
-};
 Clipped clip_below(const Vec2* v, int n, double level) {
   Vec2 out[2 * kMaxPolygonVertices + 2];
   int m = 0;
@@ -49,65 +47,38 @@ Clipped clip_below(const Vec2* v, int n, double level) {
   c.centroid = s / (3.0 * a2);
   return c;
 }
-}  // namespace
 
-FluidStage::FluidStage(const World& w) : f_(*w.scene.fluid) {
+FluidStage::FluidStage(const World& w)
+    : f_(*w.scene.fluid), x4_(simd_lanes() >= 4 ? fluid_blocks_x4_kernel() : nullptr) {
   name_ = std::string("pore fluid (") + to_string(f_.drag) + " drag)";
 }
 
 void FluidStage::run(World& w) {
   BlockArrays& B = w.s.blocks;
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(B.size());
-  diss_.assign(B.size(), 0.0);
-  work_.assign(B.size(), 0.0);
-  const double L = w.scene.settings.thickness, dt = w.dt;
-  const Vec2 g = w.scene.settings.gravity, vf = f_.velocity;
-  const double rho = f_.density, level = f_.level;
-  const double quad = f_.drag == DragLaw::Linear ? 0.0 : 0.5 * rho * f_.cd * L;  // times D |u|
-  const double lin = f_.drag == DragLaw::Quadratic ? 0.0 : f_.linear * f_.viscosity * L;
-  const ShapeStore& S = w.s.shapes;
-  const Vec2* world_vertices = w.poly_world.data();
-  // The arrays as locals: the loop stores doubles, and members read through `B` were read again.
-  const double *rad = B.radius.data(), *xs = B.x.data(), *ys = B.y.data();
-  const double *vxs = B.vx.data(), *vys = B.vy.data(), *spin = B.spin.data();
-  const std::int32_t* shape = B.shape.data();
-  double *fx = B.fx.data(), *fy = B.fy.data(), *torque = B.torque.data();
-  double *diss_k = diss_.data(), *work_k = work_.data();
-#pragma omp parallel for schedule(static) if (n > kParallelBlocks)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const double r = rad[k];
-    if (ys[k] - r >= level) continue;  // above the surface (a polygon's bounding circle too)
-    double area, sub;
-    Vec2 lever{};  // from the centre of mass to the centre of buoyancy
-    if (shape[k] < 0) {
-      area = kPi * r * r;
-      sub = submerged_disc_area(r, level - (ys[k] - r));
-    } else {
-      const Vec2* v = world_vertices + S.offset[shape[k]];
-      const int nv = S.count(shape[k]);
-      area = clip_below(v, nv, std::numeric_limits<double>::infinity()).area;
-      const Clipped c = clip_below(v, nv, level);
-      sub = c.area;
-      lever = c.centroid - Vec2{xs[k], ys[k]};
-    }
-    if (!(sub > 0.0)) continue;
-    const double frac = sub / area;
-    const Vec2 fb = g * (-rho * sub * L);
-    const Vec2 v{vxs[k], vys[k]};
-    const Vec2 u = v - vf;
-    const double speed = norm(u);
-    const double diameter = shape[k] < 0 ? 2.0 * r : 2.0 * std::sqrt(area / kPi);
-    const double c = (quad * diameter * speed + lin) * frac;
-    const Vec2 fd = u * -c;
-    fx[k] += fb.x + fd.x;
-    fy[k] += fb.y + fd.y;
-    const double tq = cross(lever, fb);
-    torque[k] += tq;
-    diss_k[k] = c * speed * speed * dt;
-    work_k[k] = (dot(fb, v) + tq * spin[k] + dot(fd, vf)) * dt;
-  }
+  const std::size_t n = B.size();
+  diss_.assign(n, 0.0);
+  work_.assign(n, 0.0);
+  FluidArrays a{};
+  a.rad = B.radius.data(), a.x = B.x.data(), a.y = B.y.data();
+  a.vx = B.vx.data(), a.vy = B.vy.data(), a.spin = B.spin.data();
+  a.shape = B.shape.data(), a.vertices = w.poly_world.data(), a.offset = w.s.shapes.offset.data();
+  a.fx = B.fx.data(), a.fy = B.fy.data(), a.tq = B.torque.data();
+  a.diss = diss_.data(), a.work = work_.data();
+  a.g = w.scene.settings.gravity, a.vf = f_.velocity;
+  a.rho = f_.density, a.level = f_.level, a.L = w.scene.settings.thickness, a.dt = w.dt;
+  a.quad = f_.drag == DragLaw::Linear ? 0.0 : 0.5 * a.rho * f_.cd * a.L;  // times D |u|
+  a.lin = f_.drag == DragLaw::Quadratic ? 0.0 : f_.linear * f_.viscosity * a.L;
+  // Fixed pieces of 1,024 blocks (a multiple of four): each block's result is its own, so the
+  // pieces, their loop and their thread change nothing.
+  constexpr std::size_t kPiece = 1024;
+  const std::ptrdiff_t pieces = static_cast<std::ptrdiff_t>((n + kPiece - 1) / kPiece);
+  const FluidRange loop = x4_ ? x4_ : fluid_blocks;
+#pragma omp parallel for schedule(static) if (static_cast <std::ptrdiff_t>(n) > kParallelBlocks)
+  for (std::ptrdiff_t q = 0; q < pieces; ++q)
+    loop(a, static_cast<std::size_t>(q) * kPiece,
+         std::min(n, (static_cast<std::size_t>(q) + 1) * kPiece));
   double diss = 0.0, work = 0.0;
-  for (std::ptrdiff_t k = 0; k < n; ++k) diss += diss_[k], work += work_[k];
+  for (std::size_t k = 0; k < n; ++k) diss += diss_[k], work += work_[k];
   w.s.energy.dissipated += diss;
   w.s.energy.boundary_work += work;
 }

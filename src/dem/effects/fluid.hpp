@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "effects/fluid_blocks.hpp"
 #include "model/fluid_spec.hpp"
 #include "stage.hpp"
 
@@ -35,9 +36,7 @@ class FluidStage final : public Stage {
   FluidSpec f_;
   std::string name_;
   std::vector<double> diss_, work_;  // J per block, this step (summed in block order)
+  FluidRange x4_ = nullptr;          // the four-lane loop, or nullptr: one block at a time
 };
-
-// Area of a disc of radius r below a level at height h above its lowest point (m^2).
-double submerged_disc_area(double r, double h);
 
 }  // namespace dem
