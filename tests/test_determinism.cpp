@@ -56,6 +56,16 @@ Tallies tallies_after(Scene s, int threads, int steps) {
   sim.run(steps);
   return {sim.state_hash(), sim.searches(), sim.energy().dissipated, sim.current_critical_dt()};
 }
+// The run of `s` with the scalar loops (SAND_SIMD=scalar) against the widest on 1 and 2 threads.
+Tallies same_as_scalar(const Scene& s, int steps = 150) {
+  REQUIRE(setenv("SAND_SIMD", "scalar", 1) == 0);
+  const Tallies scalar = tallies_after(s, 1, steps);
+  unsetenv("SAND_SIMD");
+  check_same(tallies_after(s, 1, steps), scalar);
+  check_same(tallies_after(s, 2, steps), scalar);
+  omp_set_num_threads(1);
+  return scalar;
+}
 }  // namespace
 
 TEST_CASE("the same scene gives bit-identical states", "[determinism]") {
@@ -204,25 +214,12 @@ TEST_CASE("rolling resistance: the four-lane and scalar rolling kernels give the
           "[determinism][rolling]") {
   Scene s = big_pile(false);
   s.materials[0].rolling = 0.05, s.materials[0].rolling_damping = 0.3;
-  REQUIRE(setenv("SAND_SIMD", "scalar", 1) == 0);
-  const Tallies scalar = tallies_after(s, 1, 150);
-  unsetenv("SAND_SIMD");
-  REQUIRE(scalar.searches > 1);
-  check_same(tallies_after(s, 1, 150), scalar);
-  check_same(tallies_after(s, 2, 150), scalar);
-  omp_set_num_threads(1);
+  CHECK(same_as_scalar(s).searches > 1);
 }
 
 TEST_CASE("rolling, cohesion, polygons and effects: the four-lane and scalar kernels, same run",
           "[determinism]") {
-  const Scene s = big_pile(true);
-  REQUIRE(setenv("SAND_SIMD", "scalar", 1) == 0);
-  const Tallies scalar = tallies_after(s, 1, 150);
-  unsetenv("SAND_SIMD");
-  REQUIRE(scalar.searches > 1);
-  check_same(tallies_after(s, 1, 150), scalar);
-  check_same(tallies_after(s, 2, 150), scalar);
-  omp_set_num_threads(1);
+  CHECK(same_as_scalar(big_pile(true)).searches > 1);
 }
 
 TEST_CASE("viscous and adaptive damping: the four-lane and scalar loops give the same run",
@@ -232,12 +229,6 @@ TEST_CASE("viscous and adaptive damping: the four-lane and scalar loops give the
     s.settings.damping = kind;
     s.settings.damping_value = kind == DampingKind::Viscous ? 5.0 : 0.5;
     INFO((kind == DampingKind::Viscous ? "viscous" : "adaptive"));
-    REQUIRE(setenv("SAND_SIMD", "scalar", 1) == 0);
-    const Tallies scalar = tallies_after(s, 1, 150);
-    unsetenv("SAND_SIMD");
-    REQUIRE(scalar.dissipated > 0.0);
-    check_same(tallies_after(s, 1, 150), scalar);
-    check_same(tallies_after(s, 2, 150), scalar);
+    CHECK(same_as_scalar(s).dissipated > 0.0);
   }
-  omp_set_num_threads(1);
 }

@@ -88,6 +88,44 @@ void compare_kernels(const World& w, const std::vector<HotBlock>& hot) {
     }
   }
 }
+// 600 discs dropped in rows into a box (of material 0), disc (row, k) of material
+// material(row, k).
+template <class M>
+Scene cloud(Scene s, M material) {
+  test::polyline(s, {{0, 0.3}, {0, 0}, {0.12, 0}, {0.12, 0.3}});
+  for (int row = 0; row < 30; ++row)
+    for (int k = 0; k < 20; ++k)
+      test::disc(s, 0.004 + 0.0056 * k + 0.001 * (row % 2), 0.004 + 0.006 * row,
+                 0.0022 + 0.0003 * ((k * 7 + row * 3) % 5), {0.05 * ((k % 3) - 1.0), -0.3},
+                 material(row, k));
+  return s;
+}
+Scene cloud(Scene s) {
+  return cloud(std::move(s), [](int, int) { return 0; });
+}
+// Three materials in turn, (k + row) % 3.
+Scene cloud3(Scene s) {
+  return cloud(std::move(s), [](int row, int k) { return (k + row) % 3; });
+}
+// `first`'s scene; with `several`, a plain material (softer, no effect) and `third` after it.
+Scene with_materials(Material first, bool several, Material third) {
+  Scene s;
+  s.add_material(first);
+  if (several) {
+    Material plain = test::material(2000, 4e4, 0.3, 0.8);
+    plain.name = "plain", third.name = "third";
+    s.add_material(plain);
+    s.add_material(third);
+  }
+  return s;
+}
+// The packed records the kernels read, from the blocks.
+std::vector<HotBlock> hot_of(const BlockArrays& B) {
+  std::vector<HotBlock> hot(B.size());
+  for (std::size_t k = 0; k < B.size(); ++k)
+    hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+  return hot;
+}
 }  // namespace
 
 TEST_CASE("the two- and four-lane disc kernels equal the scalar one bit for bit", "[contacts]") {
@@ -97,20 +135,13 @@ TEST_CASE("the two- and four-lane disc kernels equal the scalar one bit for bit"
   // pairs touch lastingly, some touch or separate inside the step, some are far apart.
   Scene s;
   s.add_material(test::material(2500, 1e5, 0.5, 0.5));
-  test::polyline(s, {{0, 0.3}, {0, 0}, {0.12, 0}, {0.12, 0.3}});
-  for (int row = 0; row < 30; ++row)
-    for (int k = 0; k < 20; ++k)
-      test::disc(s, 0.004 + 0.0056 * k + 0.001 * (row % 2), 0.004 + 0.006 * row,
-                 0.0022 + 0.0003 * ((k * 7 + row * 3) % 5), {0.05 * ((k % 3) - 1.0), -0.3});
-  Simulation sim(s);
+  Simulation sim(cloud(s));
   int far = 0, window = 0, lasting = 0;
   for (int snapshot = 0; snapshot < 4; ++snapshot) {
     sim.run(1500);
     const World& w = sim.world();
     const BlockArrays& B = w.s.blocks;
-    std::vector<HotBlock> hot(B.size());
-    for (std::size_t k = 0; k < B.size(); ++k)
-      hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+    const std::vector<HotBlock> hot = hot_of(B);
     const BlockPairs& P = w.s.pairs;
     for (std::size_t p = 0; p < P.size(); ++p) {  // which path each pair takes (the scalar tests)
       const HotBlock &a = hot[P.i[p]], &b = hot[P.j[p]];
@@ -154,22 +185,14 @@ TEST_CASE("the four-lane kernel for several materials equals the scalar look-up 
   soft.name = "soft", stiff.name = "stiff", stiff.kt = 0.3 * stiff.kn;
   s.add_material(soft);
   s.add_material(stiff);
-  test::polyline(s, {{0, 0.3}, {0, 0}, {0.12, 0}, {0.12, 0.3}});
-  for (int row = 0; row < 30; ++row)
-    for (int k = 0; k < 20; ++k)
-      test::disc(s, 0.004 + 0.0056 * k + 0.001 * (row % 2), 0.004 + 0.006 * row,
-                 0.0022 + 0.0003 * ((k * 7 + row * 3) % 5), {0.05 * ((k % 3) - 1.0), -0.3},
-                 (k + row) % 3);
-  Simulation sim(s);
+  Simulation sim(cloud3(s));
   REQUIRE(sim.world().table.disc_material == -1);
   int mixed = 0;  // touching pairs of two materials
   for (int snapshot = 0; snapshot < 4; ++snapshot) {
     sim.run(1500);
     const World& w = sim.world();
     const BlockArrays& B = w.s.blocks;
-    std::vector<HotBlock> hot(B.size());
-    for (std::size_t k = 0; k < B.size(); ++k)
-      hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+    const std::vector<HotBlock> hot = hot_of(B);
     for (std::size_t p = 0; p < w.s.pairs.size(); ++p)
       mixed += w.s.pairs.active[p] && B.material[w.s.pairs.i[p]] != B.material[w.s.pairs.j[p]];
     compare_kernels<true, true, false>(w, hot);
@@ -190,31 +213,16 @@ TEST_CASE("the four-lane rolling kernel equals the scalar one bit for bit", "[co
   // dashpot.
   for (const bool several : {false, true}) {
     INFO((several ? "three materials" : "one material"));
-    Scene s;
-    Material m = test::material(2500, 1e5, 0.5, 0.5);
-    m.rolling = 0.1, m.rolling_damping = 0.3;
-    s.add_material(m);
-    if (several) {
-      Material plain = test::material(2000, 4e4, 0.3, 0.8), stiff = test::material(2700, 3e5, 0.7);
-      plain.name = "plain", stiff.name = "stiff", stiff.rolling = 0.2;
-      s.add_material(plain);
-      s.add_material(stiff);
-    }
-    test::polyline(s, {{0, 0.3}, {0, 0}, {0.12, 0}, {0.12, 0.3}});
-    for (int row = 0; row < 30; ++row)
-      for (int k = 0; k < 20; ++k)
-        test::disc(s, 0.004 + 0.0056 * k + 0.001 * (row % 2), 0.004 + 0.006 * row,
-                   0.0022 + 0.0003 * ((k * 7 + row * 3) % 5), {0.05 * ((k % 3) - 1.0), -0.3},
-                   several ? (k + row) % 3 : 0);
-    Simulation sim(s);
+    Material m = test::material(2500, 1e5, 0.5, 0.5), stiff = test::material(2700, 3e5, 0.7);
+    m.rolling = 0.1, m.rolling_damping = 0.3, stiff.rolling = 0.2;
+    const Scene s = with_materials(m, several, stiff);
+    Simulation sim(several ? cloud3(s) : cloud(s));
     std::size_t springs = 0;  // pairs with a loaded rolling spring
     for (int snapshot = 0; snapshot < 3; ++snapshot) {
       sim.run(1500);
       const World& w = sim.world();
       const BlockArrays& B = w.s.blocks;
-      std::vector<HotBlock> hot(B.size());
-      for (std::size_t k = 0; k < B.size(); ++k)
-        hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+      const std::vector<HotBlock> hot = hot_of(B);
       REQUIRE(w.s.pairs.mr.size() == w.s.pairs.size());
       for (double mr : w.s.pairs.mr) springs += mr != 0.0;
       if (several) {
@@ -242,23 +250,10 @@ TEST_CASE("the four-lane cohesion kernel equals the scalar one bit for bit",
   // pile is then pulled up: bonds in tension, bonds that break.
   for (const bool several : {false, true}) {
     INFO((several ? "three materials" : "one material"));
-    Scene s;
-    Material m = test::material(2500, 1e5, 0.5, 0.5);
-    m.cohesion = 1.0, m.rolling = 0.1;
-    s.add_material(m);
-    if (several) {
-      Material plain = test::material(2000, 4e4, 0.3, 0.8), strong = test::material(2700, 3e5, 0.7);
-      plain.name = "plain", strong.name = "strong", strong.cohesion = 2.0;
-      s.add_material(plain);
-      s.add_material(strong);
-    }
-    test::polyline(s, {{0, 0.3}, {0, 0}, {0.12, 0}, {0.12, 0.3}});
-    for (int row = 0; row < 30; ++row)
-      for (int k = 0; k < 20; ++k)
-        test::disc(s, 0.004 + 0.0056 * k + 0.001 * (row % 2), 0.004 + 0.006 * row,
-                   0.0022 + 0.0003 * ((k * 7 + row * 3) % 5), {0.05 * ((k % 3) - 1.0), -0.3},
-                   several ? (k + row) % 3 : 0);
-    Simulation sim(s);
+    Material m = test::material(2500, 1e5, 0.5, 0.5), strong = test::material(2700, 3e5, 0.7);
+    m.cohesion = 1.0, m.rolling = 0.1, strong.cohesion = 2.0;
+    const Scene s = with_materials(m, several, strong);
+    Simulation sim(several ? cloud3(s) : cloud(s));
     int pulling = 0;  // bonds in tension: the law only a bond has
     for (int snapshot = 0; snapshot < 6; ++snapshot) {
       if (snapshot == 3) {  // the upper half of the bonded pile pulled up: bonds stretch, break
@@ -271,9 +266,7 @@ TEST_CASE("the four-lane cohesion kernel equals the scalar one bit for bit",
       sim.run(snapshot < 3 ? 1000 : 5);
       const World& w = sim.world();
       const BlockArrays& B = w.s.blocks;
-      std::vector<HotBlock> hot(B.size());
-      for (std::size_t k = 0; k < B.size(); ++k)
-        hot[k] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k], B.radius[k]};
+      const std::vector<HotBlock> hot = hot_of(B);
       for (std::size_t p = 0; p < w.s.pairs.size(); ++p)
         pulling += w.s.pairs.active[p] && w.s.pairs.fn[p] < 0.0;
       if (several) {
