@@ -247,9 +247,9 @@ TEST_CASE("the four-lane cohesion kernel equals the scalar one bit for bit",
     WARN("no AVX2 here: the four-lane kernel is not compared");
     return;
   }
-  // The cloud of the first case with bonds (C = 1 N, a disc weighs ~0.01 N), alone and with
-  // rolling resistance; then three materials, one not cohesive. The upper half of the bonded
-  // pile is then pulled up: bonds in tension, bonds that break.
+  // The cloud of the first case with bonds (C = 1 N; a disc, 1 m thick, weighs 0.37-0.89 N), alone
+  // and with rolling resistance; then three materials, one not cohesive. The upper half of the
+  // bonded pile is then pulled up: bonds in tension, bonds that break.
   for (const bool several : {false, true}) {
     INFO((several ? "three materials" : "one material"));
     Material m = test::material(2500, 1e5, 0.5, 0.5), strong = test::material(2700, 3e5, 0.7);

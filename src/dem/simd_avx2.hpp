@@ -8,4 +8,9 @@
 #include <immintrin.h>
 #define SAND_X4 1
 #define SAND_AVX2 __attribute__((target("avx2")))
+namespace dem {
+SAND_AVX2 inline __m256d blend4(__m256d mask, __m256d a, __m256d b) {  // mask ? a : b, by lane
+  return _mm256_blendv_pd(b, a, mask);
+}
+}  // namespace dem
 #endif

@@ -45,6 +45,30 @@ inline void prefetch_partner(const HotBlock* hot, BlockForce* acc, std::int32_t 
   __builtin_prefetch(&acc[j].fx, 1), __builtin_prefetch(&acc[j].tq, 1);
 }
 
+// A disc pair's rolling spring (rolling.hpp) once its contact law has run: touching, the spring
+// (and its dashpot, whose inertia I_r needs the blocks' masses and inertias); released, its
+// energy dissipated and the spring zeroed. Returns the energy dissipated; `mi` the moment on i.
+// The scalar and the four-lane kernels both call it (disc_disc_x4.cpp, lane by lane).
+inline double rolling_step(const PairParams& pp, const BlockArrays& B, int i, int j, double ra,
+                           double rb, double rsum, double fn, double w_rel, bool touching,
+                           double& mr, double& mi, double dt) {
+  const double r_eff = ra * rb / rsum;
+  if (!touching) {
+    const double released = rolling_strain(pp, r_eff, mr);
+    mr = 0.0;
+    return released;
+  }
+  double inertia_r = 0.0;
+  if (pp.rolling_damping > 0.0) {
+    const double ci = 1.0 / B.inv_inertia[i] + B.mass[i] * ra * ra;
+    const double cj = 1.0 / B.inv_inertia[j] + B.mass[j] * rb * rb;
+    inertia_r = ci * cj / (ci + cj);
+  }
+  const RollingOut r = rolling_resistance(pp, r_eff, fn, w_rel, mr, inertia_r, dt);
+  mr = r.spring, mi = r.moment;
+  return r.dissipated;
+}
+
 template <bool kDashpot, bool kFriction, bool kOneMaterial, bool kRolling = false,
           bool kCohesion = false>
 void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
@@ -103,26 +127,10 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
       diss += contact_dissipation(pp, pfn[p], f.fn, pft[p], f.ft, delta, vn, vt, dt, kFriction);
     }
     [[maybe_unused]] double mi = 0.0;  // rolling moment on i (its opposite on j)
-    if constexpr (kRolling) {
-      if (pp.rolling > 0.0) {
-        const double r_eff = a.radius * b.radius / rsum;
-        if (touching) {
-          double inertia_r = 0.0;
-          if (pp.rolling_damping > 0.0) {
-            const double ci = 1.0 / B.inv_inertia[i] + B.mass[i] * a.radius * a.radius;
-            const double cj = 1.0 / B.inv_inertia[j] + B.mass[j] * b.radius * b.radius;
-            inertia_r = ci * cj / (ci + cj);
-          }
-          const RollingOut r =
-              rolling_resistance(pp, r_eff, f.fn, a.spin - b.spin, P.mr[p], inertia_r, dt);
-          diss += r.dissipated;
-          P.mr[p] = r.spring, mi = r.moment;
-        } else {
-          diss += rolling_strain(pp, r_eff, P.mr[p]);  // released
-          P.mr[p] = 0.0;
-        }
-      }
-    }
+    if constexpr (kRolling)
+      if (pp.rolling > 0.0)
+        diss += rolling_step(pp, B, i, j, a.radius, b.radius, rsum, f.fn, a.spin - b.spin, touching,
+                             P.mr[p], mi, dt);
     pact[p] = touching;
     pft[p] = f.ft;
     pfn[p] = f.fn;

@@ -5,11 +5,11 @@
 // them; lanes in the window of first touch or release take the scalar law, lanes far apart
 // write nothing. Discs of several materials: each lane's parameters from the table, after the
 // lanes far apart are known (they need none), the rest the same. Rolling resistance: each lane's
-// rolling spring in the per-lane tail, in pair order, with the lane's values (rolling.hpp, as
-// disc_disc.hpp calls it). Cohesion: the lanes of a bond take cohesion.hpp's law and energy in
-// the lanes too, blended in by lane. Only the AVX2 instructions that
-// round as their SSE2 and scalar forms do (add, sub, mul, div, sqrt, min, max, compares, blends; no
-// fused multiply-add).
+// rolling spring in the per-lane tail, in pair order, with the lane's values
+// (disc_disc.hpp: rolling_step, which the scalar kernel calls too). Cohesion: the lanes of a bond
+// take cohesion.hpp's law and energy in the lanes too, blended in by lane. Only the AVX2
+// instructions that round as their SSE2 and scalar forms do (add, sub, mul, div, sqrt, min, max,
+// compares, blends; no fused multiply-add).
 #include "contact/disc_disc_x4.hpp"
 
 #include "contact/disc_disc.hpp"
@@ -21,10 +21,6 @@ namespace dem {
 #if defined(SAND_X4)
 namespace {
 
-SAND_AVX2 inline __m256d blend4(__m256d mask, __m256d a, __m256d b) {  // mask ? a : b
-  return _mm256_blendv_pd(b, a, mask);
-}
-
 // All ones in lane l where bit l of `bits` is set.
 SAND_AVX2 inline __m256d lane_mask(int bits) {
   const __m256i b = _mm256_set1_epi64x(bits), lanes = _mm256_set_epi64x(8, 4, 2, 1);
@@ -34,29 +30,6 @@ SAND_AVX2 inline __m256d lane_mask(int bits) {
 // Four lanes of one parameter: `field` of each lane's pair parameters.
 SAND_AVX2 inline __m256d lanes_of(const PairParams* const q[4], double PairParams::*field) {
   return _mm256_set_pd(q[3]->*field, q[2]->*field, q[1]->*field, q[0]->*field);
-}
-
-// One lane's rolling spring, as disc_disc.hpp computes it: touching, the spring (and its
-// dashpot); released, its energy dissipated and the spring zeroed. Returns the energy
-// dissipated; `mi` the moment on i.
-inline double roll_lane(const PairParams& q, const BlockArrays& B, int i, int j, double ra,
-                        double rb, double rsum, double fn, double w_rel, bool touching, double& mr,
-                        double& mi, double dt) {
-  const double r_eff = ra * rb / rsum;
-  if (!touching) {
-    const double released = rolling_strain(q, r_eff, mr);
-    mr = 0.0;
-    return released;
-  }
-  double inertia_r = 0.0;
-  if (q.rolling_damping > 0.0) {
-    const double ci = 1.0 / B.inv_inertia[i] + B.mass[i] * ra * ra;
-    const double cj = 1.0 / B.inv_inertia[j] + B.mass[j] * rb * rb;
-    inertia_r = ci * cj / (ci + cj);
-  }
-  const RollingOut r = rolling_resistance(q, r_eff, fn, w_rel, mr, inertia_r, dt);
-  mr = r.spring, mi = r.moment;
-  return r.dissipated;
 }
 
 template <bool kDashpot, bool kFriction, bool kOne, bool kRolling, bool kCohesion>
@@ -186,9 +159,11 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
                         .fn;
       fn = _mm256_load_pd(l_fn);
     }
+    // The tangential spring's trial force, ft_old - kt vt dt (a bond caps it differently).
+    [[maybe_unused]] const __m256d trial =
+        _mm256_sub_pd(ft_old, _mm256_mul_pd(_mm256_mul_pd(kt, vt), vdt));
     __m256d ft = zero;
     if constexpr (kFriction) {
-      const __m256d trial = _mm256_sub_pd(ft_old, _mm256_mul_pd(_mm256_mul_pd(kt, vt), vdt));
       const __m256d cap = _mm256_mul_pd(mu, fn);
       // std::max(-cap, std::min(ft, cap)) as in disc_disc_x2.hpp: MINPD(cap, ft), MAXPD(m, -cap).
       ft = _mm256_max_pd(_mm256_min_pd(cap, trial), _mm256_xor_pd(cap, sign));
@@ -198,8 +173,8 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
     fn = _mm256_and_pd(touching, fn), ft = _mm256_and_pd(touching, ft);  // released: both 0
     // contact_dissipation, term by term in the same order.
     const __m256d dd = _mm256_mul_pd(_mm256_xor_pd(vn, sign), vdt);
-    const __m256d d_new = _mm256_max_pd(delta, zero);
-    const __m256d d_old = _mm256_max_pd(_mm256_sub_pd(delta, dd), zero);
+    const __m256d d_from = _mm256_sub_pd(delta, dd);  // the overlap at the drift's start
+    const __m256d d_new = _mm256_max_pd(delta, zero), d_old = _mm256_max_pd(d_from, zero);
     __m256d dis = _mm256_sub_pd(_mm256_mul_pd(_mm256_mul_pd(half, _mm256_add_pd(fn_old, fn)), dd),
                                 _mm256_mul_pd(half_kn, _mm256_sub_pd(_mm256_mul_pd(d_new, d_new),
                                                                      _mm256_mul_pd(d_old, d_old))));
@@ -222,7 +197,6 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
         const __m256d holds = _mm256_cmp_pd(fb, _mm256_xor_pd(c, sign), _CMP_NLT_UQ);
         __m256d tb = zero;
         if constexpr (kFriction) {
-          const __m256d trial = _mm256_sub_pd(ft_old, _mm256_mul_pd(_mm256_mul_pd(kt, vt), vdt));
           const __m256d cap = _mm256_mul_pd(mu, _mm256_add_pd(fb, c));
           // |ft| > cap ? copysign(cap, ft) : ft
           const __m256d capped =
@@ -230,7 +204,6 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
           tb = blend4(_mm256_cmp_pd(_mm256_andnot_pd(sign, trial), cap, _CMP_GT_OQ), capped, trial);
         }
         fb = _mm256_and_pd(holds, fb), tb = _mm256_and_pd(holds, tb);  // broken: both 0
-        const __m256d d_from = _mm256_sub_pd(delta, dd);
         const __m256d e_new =
             _mm256_and_pd(holds, _mm256_mul_pd(_mm256_mul_pd(half_kn, delta), delta));
         __m256d db = _mm256_sub_pd(
@@ -282,8 +255,8 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
       if constexpr (kRolling) {
         const PairParams& q = *lane_pp[l];
         if (q.rolling > 0.0)
-          diss += roll_lane(q, B, bi[l], bj[l], l_ra[l], l_rb[l], l_rs[l], l_fnr[l], l_wr[l],
-                            (touch >> l) & 1, pmr[at[l]], mi, dt);
+          diss += rolling_step(q, B, bi[l], bj[l], l_ra[l], l_rb[l], l_rs[l], l_fnr[l], l_wr[l],
+                               (touch >> l) & 1, pmr[at[l]], mi, dt);
       }
       if (!((touch >> l) & 1)) continue;
       ++contacts;

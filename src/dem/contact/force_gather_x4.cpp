@@ -53,7 +53,7 @@ SAND_AVX2 bool gather_range_x4(const World& w, const GatherArrays a, double gx, 
     k += 4;
   }
   // NaN compares not equal: some lane's value was not finite.
-  bad |= _mm256_movemask_pd(_mm256_cmp_pd(probe, _mm256_setzero_pd(), _CMP_NEQ_UQ)) != 0;
+  bad |= probe_failed_x4(probe);
   if (k < last) bad |= gather_blocks<kGravity, false, kKick, true>(w, a, gx, gy, h, k, last);
   return bad;
 }

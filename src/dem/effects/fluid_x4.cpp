@@ -14,10 +14,6 @@ namespace dem {
 #if defined(SAND_X4)
 namespace {
 
-SAND_AVX2 inline __m256d blend4(__m256d mask, __m256d a, __m256d b) {  // mask ? a : b
-  return _mm256_blendv_pd(b, a, mask);
-}
-
 SAND_AVX2 void fluid_range_x4(const FluidArrays a, std::size_t b, std::size_t e) {
   const __m256d zero = _mm256_setzero_pd(), two = _mm256_set1_pd(2.0);
   const __m256d pi = _mm256_set1_pd(kPi), level = _mm256_set1_pd(a.level);

@@ -24,9 +24,7 @@ SAND_AVX2 bool kick_range_x4(const KickArrays a, double h, std::size_t b, std::s
     store_x4(a.vx + k, a.vy + k, a.om + k, v);
     probe = _mm256_add_pd(probe, finite_probe_x4(v));
   }
-  alignas(32) double lanes[4];
-  _mm256_store_pd(lanes, probe);
-  const bool bad = !(lanes[0] == 0.0 && lanes[1] == 0.0 && lanes[2] == 0.0 && lanes[3] == 0.0);
+  const bool bad = probe_failed_x4(probe);
   return kick_blocks<true>(a, h, k, e) || bad;
 }
 

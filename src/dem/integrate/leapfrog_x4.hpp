@@ -26,6 +26,10 @@ SAND_AVX2 inline __m256d finite_probe_x4(const KickedX4& v) {
   return _mm256_add_pd(_mm256_add_pd(_mm256_sub_pd(v.vx, v.vx), _mm256_sub_pd(v.vy, v.vy)),
                        _mm256_sub_pd(v.om, v.om));
 }
+// True when a lane of the probes' sum is not 0: some kicked value was not finite.
+SAND_AVX2 inline bool probe_failed_x4(__m256d probe) {
+  return _mm256_movemask_pd(_mm256_cmp_pd(probe, _mm256_setzero_pd(), _CMP_NEQ_UQ)) != 0;
+}
 
 }  // namespace dem
 #endif
