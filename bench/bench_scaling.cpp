@@ -2,7 +2,7 @@
 // from 10,000 to 1,000,000 discs), and bytes per disc.
 // Usage: bench_scaling [steps=100] [max_n=1000000] [threads=1] [--rounds R=3] [--csv FILE]
 //                      [--png FILE] [--reorder K] [--shuffle] [--min N] [--warmup W=100]
-//                      [--translate] [--settle S=20000]
+//                      [--translate] [--settle S=20000] [--unpinned]
 // Every pile is the same physical state: the settled 10,000-disc benchmark tile (bench/pile.hpp,
 // 100 x 100 discs) repeated side by side in one box, every other copy mirrored, so a pile of N
 // discs is N / 10,000 tiles wide and 100 discs high (a pile 1,000 discs high would squeeze its
@@ -11,7 +11,10 @@
 // built from the cached tile, not settled for hours (CLARIFICATIONS.md). --shuffle numbers the
 // discs in random order (the order a generator or a long flow leaves them in); --reorder K
 // re-orders them spatially every K steps. --png FILE draws each round's rates, and
-// FILE-ratio.png each round's ratios to the 10,000-disc pile.
+// FILE-ratio.png each round's ratios to the 10,000-disc pile. On one thread, round r runs on the
+// r-th allowed core in turn, pinned (bench/pin.hpp: a virtual machine's cores can differ by 40 %
+// in speed, and the system may move a thread between the piles of a round), and the ratios are
+// given per core as well; --unpinned leaves the placement to the system (as before 2026-12-20).
 #include <omp.h>
 
 #include <algorithm>
@@ -25,6 +28,7 @@
 
 #include "args.hpp"
 #include "pile.hpp"
+#include "pin.hpp"
 #include "world.hpp"
 #ifdef SAND_BENCH_PLOTS
 #include "accuracy/plot.hpp"
@@ -99,11 +103,11 @@ struct Pile {
 int main(int argc, char** argv) {
   int steps = 100, max_n = 1000000, threads = 1, reorder = 0, min_n = 0, rounds = 3, warmup = 100,
       settle_steps = 20000;
-  bool shuffle = false, translate = false;
+  bool shuffle = false, translate = false, pinned = true;
   std::string csv, png;
   if (!bench::Args("bench_scaling [steps] [max_n] [threads] [--rounds R] [--csv F] [--png F] "
                    "[--reorder K] [--shuffle] [--translate] [--min N] [--warmup W] "
-                   "[--settle S]")
+                   "[--settle S] [--unpinned]")
            .positional(steps)
            .positional(max_n)
            .positional(threads)
@@ -116,6 +120,7 @@ int main(int argc, char** argv) {
            .option("--min", min_n)
            .option("--warmup", warmup)
            .option("--settle", settle_steps)
+           .flag("--unpinned", pinned, false)
            .parse(argc, argv))
     return 2;
   rounds = std::max(1, rounds);
@@ -145,9 +150,16 @@ int main(int argc, char** argv) {
     piles.push_back(std::move(p));
   }
   if (piles.empty()) return 0;
-  std::printf("%d rounds of %d steps of every pile\n", rounds, steps);
+  const std::vector<int> all = bench::allowed_cpus();
+  pinned = pinned && threads == 1 && all.size() > 1 && bench::pin_calling_thread({all[0]});
+  std::printf("%d rounds of %d steps of every pile%s\n", rounds, steps,
+              pinned ? ", round r pinned to the r-th core in turn" : "");
   for (int r = 0; r < rounds; ++r) {
-    std::printf("round %d:", r + 1);
+    const int core = all[static_cast<std::size_t>(r) % all.size()];
+    if (pinned) bench::pin_calling_thread({core});
+    std::printf("round %d", r + 1);
+    if (pinned) std::printf(" (core %d)", core);
+    std::printf(":");
     for (Pile& p : piles) {
       const int k = steps;
       const auto searches0 = p.sim->searches();
@@ -186,6 +198,16 @@ int main(int argc, char** argv) {
                 stages.c_str());
   }
   std::printf("(medians over the rounds; 'vs 10k' is the median of each round's ratio)\n");
+  if (pinned)
+    for (std::size_t c = 0; c < all.size() && c < static_cast<std::size_t>(rounds); ++c) {
+      std::printf("core %d, median of its rounds' ratios to 10k:", all[c]);
+      for (const Pile& p : piles) {
+        std::vector<double> mine;
+        for (std::size_t r = c; r < p.ratios.size(); r += all.size()) mine.push_back(p.ratios[r]);
+        std::printf(" %d %.3f", p.n, bench::median(mine));
+      }
+      std::printf("\n");
+    }
   if (!csv.empty()) {
     std::ofstream o(csv);
     o << "discs,particle_steps_per_s,ratio_to_first,bytes_per_disc,contacts_per_disc,"

@@ -90,12 +90,12 @@ namespace {
 // Above the sizes where the loops go parallel (src/dem/parallel.hpp: 16,384 blocks or pairs),
 // so 2 threads really split the work, and more than one fixed block chunk
 // (contact/pair_scatter.hpp), so pairs whose j lies in a later chunk take the foreign lists.
-Scene big_pile(bool effects) {
+Scene big_pile(bool effects, int rows = 115) {
   Scene s;
   Material m = test::material(2500, 1e5, 0.5, 0.5);
   if (effects) m.rolling = 0.05, m.cohesion = 0.02, m.rolling_damping = 0.3;
   s.add_material(m);
-  const int cols = 160, rows = 115;  // 18,400 discs (+ polygons with effects)
+  const int cols = 160;  // 115 rows: 18,400 discs (+ polygons with effects)
   const double pitch = 0.002;
   test::polyline(s, {{0, 0.4}, {0, 0}, {cols * pitch + 0.002, 0}, {cols * pitch + 0.002, 0.4}});
   std::uint64_t st = 7;
@@ -139,6 +139,28 @@ TEST_CASE("bit-identical with 1 and 2 threads where the loops really run in para
     // per-block loops' ranges (block_ranges.hpp) with an odd count.
     check_same(tallies_after(s, 3, 150), one);
   }
+  omp_set_num_threads(1);
+}
+
+// Fewer blocks than the per-block loops' own threshold, more pairs than the contact stage's: the
+// per-block loops follow the contact stage onto the threads (block_ranges.cpp), over ranges cut
+// at the edges of only a few block chunks.
+TEST_CASE("bit-identical on one to three threads where only the pair count is above the threshold",
+          "[determinism]") {
+  const Scene s = big_pile(false, 60);  // 9,600 discs
+  REQUIRE(s.blocks.size() < 16384);
+  {
+    SimulationOptions o;
+    o.threads = 2;
+    Simulation sim(s, o);
+    sim.run(1);
+    REQUIRE(sim.world().s.pairs.size() + sim.world().s.wall_contacts.size() > 16384);
+    REQUIRE(sim.world().contact_team == 2);
+  }
+  const Tallies one = tallies_after(s, 1, 150);
+  REQUIRE(one.searches > 1);
+  check_same(tallies_after(s, 2, 150), one);
+  check_same(tallies_after(s, 3, 150), one);
   omp_set_num_threads(1);
 }
 

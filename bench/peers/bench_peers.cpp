@@ -1,9 +1,12 @@
 // bench_peers: SAND and LAMMPS side by side on the identical settled pile (issue #8).
 // Usage: bench_peers [N=40000] [steps=10000] [--dir DIR] [--skins S1,S2,...] [--sweep-steps K]
-// [--rounds R=3]
-//                    [--threads T] [--no-lammps]
+//                    [--rounds R=3] [--threads T] [--no-lammps] [--unpinned]
 // Runs R rounds (LAMMPS then SAND, each the full run) and reports each round's ratio and the
 // median: this machine's speed drifts over minutes, so only runs made next to each other compare.
+// Both codes of a round run on the same core (bench/pin.hpp: a virtual machine's cores can differ
+// by 40 % in speed, and two unpinned runs may land on different ones), round r on the r-th
+// allowed core in turn, and the medians are given per core as well; --unpinned leaves the
+// placement to the system (as before 2026-12-20). With --threads T > 1 SAND runs unpinned.
 // Writes the pile as a LAMMPS data file and input script (same positions, radii, masses,
 // stiffnesses, damping, friction, dt, gravity and box walls; `dimension 2`, `fix nve/sphere
 // disc`, `fix enforce2d`, `pair_style gran/hooke/history`), runs `lmp` if it is on the PATH
@@ -33,6 +36,7 @@
 
 #include "../args.hpp"
 #include "../pile.hpp"
+#include "../pin.hpp"
 #include "contact/restitution.hpp"
 #include "world.hpp"
 
@@ -177,9 +181,9 @@ int main(int argc, char** argv) {
   int n = 40000, steps = 10000, sweep_steps = 1000, threads = 1, rounds = 3;
   std::string dir = "peers-run";
   std::vector<double> skins = {0.8e-4, 1.6e-4, 3.2e-4, 6.4e-4};
-  bool lammps = true;
+  bool lammps = true, pinned = true;
   if (!bench::Args("bench_peers [N] [steps] [--dir D] [--skins a,b] [--sweep-steps K] "
-                   "[--threads T] [--rounds R] [--no-lammps]")
+                   "[--threads T] [--rounds R] [--no-lammps] [--unpinned]")
            .positional(n)
            .positional(steps)
            .option("--dir", dir)
@@ -187,6 +191,7 @@ int main(int argc, char** argv) {
            .option("--sweep-steps", sweep_steps)
            .option("--threads", threads)
            .flag("--no-lammps", lammps, false)
+           .flag("--unpinned", pinned, false)
            .option("--rounds", rounds)
            .parse(argc, argv))
     return 2;
@@ -198,6 +203,15 @@ int main(int argc, char** argv) {
   write_lammps(scene, p, dir);
   std::printf("pile: %d discs, dt %.4g s, kn %.3g N/m, %d steps; LAMMPS input in %s/in.pile\n", n,
               p.dt, p.kn, steps, dir.c_str());
+  // The cores a round runs on (a child process inherits the calling thread's cores).
+  const std::vector<int> all = bench::allowed_cpus();
+  pinned = pinned && all.size() > 1 && bench::pin_calling_thread({all[0]});
+  auto round_core = [&](int round) { return all[static_cast<std::size_t>(round) % all.size()]; };
+  if (pinned)
+    std::printf(
+        "  both codes of a round pinned to one core, the cores in turn (%s); skin sweep "
+        "on core %d\n",
+        bench::cpu_list(all).c_str(), all[0]);
   double best_skin = 0.0;
   if (lammps && std::system("command -v lmp > /dev/null 2>&1") == 0) {
     double best = 1e300;
@@ -218,9 +232,16 @@ int main(int argc, char** argv) {
       "SAND (" + std::to_string(threads) + (threads > 1 ? " threads)" : " thread)");
   std::printf("%-6s %-24s %10s %14s %16s %10s\n", "round", "code", "seconds", "M p-steps/s",
               "KE (J)", "contacts");
+  std::vector<std::vector<double>> core_ratios(all.size());
   for (int round = 1; round <= rounds; ++round) {
+    const int core = round_core(round - 1);
+    if (pinned) {
+      bench::pin_calling_thread({core});
+      std::printf("%-6d core %d\n", round, core);
+    }
     Result lmp;
     if (best_skin > 0.0) lmp = run_lammps(dir, best_skin, steps);
+    if (pinned && threads > 1) bench::pin_calling_thread(all);  // the team free on every core
     const Result sand = run_sand(scene, steps, threads);
     const double sand_rate = n * 1.0 * steps / sand.seconds;
     if (lmp.ok)
@@ -230,6 +251,7 @@ int main(int argc, char** argv) {
                 sand_rate / 1e6, sand.kinetic, sand.contacts);
     if (lmp.ok) {
       ratios.push_back(sand_rate / (n * 1.0 * steps / lmp.seconds));
+      core_ratios[static_cast<std::size_t>(round - 1) % all.size()].push_back(ratios.back());
       std::printf("%-6d ratio SAND / LAMMPS: %.2f\n", round, ratios.back());
     }
   }
@@ -238,5 +260,12 @@ int main(int argc, char** argv) {
                 ratios.size(), bench::median(ratios),
                 *std::min_element(ratios.begin(), ratios.end()),
                 *std::max_element(ratios.begin(), ratios.end()));
+  if (pinned && !ratios.empty())
+    for (std::size_t c = 0; c < all.size(); ++c)
+      if (!core_ratios[c].empty())
+        std::printf("  on core %d: median of %zu rounds %.2f (min %.2f, max %.2f)\n", all[c],
+                    core_ratios[c].size(), bench::median(core_ratios[c]),
+                    *std::min_element(core_ratios[c].begin(), core_ratios[c].end()),
+                    *std::max_element(core_ratios[c].begin(), core_ratios[c].end()));
   return 0;
 }

@@ -4,7 +4,10 @@
 // several loops. So every loop gives a thread the same blocks: the contiguous ranges whose disc
 // pairs and wall contacts that thread computes in the contact stage, cut there so the threads
 // take about the same time (contact_stage.cpp: cut_work). Each loop is element by element, so which
-// thread runs a block changes no result; the ranges only decide where the data lives.
+// thread runs a block changes no result; the ranges only decide where the data lives. For the
+// same reason these loops run on as many threads as the contact stage did (not by their own
+// size threshold): at 10,000 discs the contact stage runs on two threads and the loops, serial,
+// then wrote lines the other core had read, and the drift took 9 ns a block instead of 2.7.
 #pragma once
 #include <cstddef>
 #include <vector>
@@ -19,7 +22,8 @@ struct BlockRanges {
 };
 
 // The ranges for a loop over all blocks: the contact stage's cut when it fits the current
-// block count and thread count, an even cut otherwise (written into w.block_cut).
+// block count and the contact stage's thread count, an even cut otherwise (written into
+// w.block_cut).
 BlockRanges block_ranges(World& w);
 
 // Inside `#pragma omp parallel num_threads(r.count) if (r.count > 1)`: calls f(begin, end) for

@@ -82,6 +82,9 @@ struct World {
   // Each thread's blocks in the per-block loops (block_ranges.hpp): count + 1 indices, set by
   // the contact stage.
   std::vector<std::size_t> block_cut;
+  // The threads the contact stage ran its last pass on (0 before the first): the per-block
+  // loops take as many (block_ranges.hpp).
+  int contact_team = 0;
   std::vector<std::size_t> chunk_cut,
       wall_cut;  // each thread's block / wall chunks (contact stage)
   // Seconds each block chunk's contacts took (smoothed over steps; the chunks' times this step

@@ -168,6 +168,7 @@ void ContactStage::run(World& w) {
   // the same time (cut_work; block_ranges.hpp: the per-block loops use the same ranges).
   // Any cut gives the same results: chunks are fixed, and so is the order of their sums.
   const int team = work > kParallelPairs ? std::max(1, omp_get_max_threads()) : 1;
+  w.contact_team = team;  // the per-block loops follow (block_ranges.cpp)
   cut_work(w, cb, team);
   const BlockRanges ranges = block_ranges(w);
   if (w.hot_step != w.s.steps || w.hot.size() != n) {  // the drift did not write it this step
