@@ -33,7 +33,7 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 struct Outcome {
   BlockPairs pairs;
   std::vector<BlockForce> sums;
-  std::vector<ForeignForce> foreign;
+  std::vector<ForeignForce> foreign, later;  // j below the split, and from it on
   KernelEnergy energy;
 };
 
@@ -46,7 +46,10 @@ Outcome run_kernel(const World& w, const std::vector<HotBlock>& hot, std::size_t
   Outcome o;
   o.pairs = w.s.pairs;
   o.sums.assign(w.s.blocks.size(), BlockForce{});
-  const PairScatter out{o.sums.data(), own_end, &o.foreign};
+  // The foreign forces split half-way between the chunk's end and the last block, as at the end
+  // of a thread's range (pair_scatter.hpp).
+  const std::int32_t n = static_cast<std::int32_t>(w.s.blocks.size());
+  const PairScatter out{o.sums.data(), own_end, own_end + (n - own_end) / 2, &o.foreign, &o.later};
   if constexpr (kLanes == 4)
     disc_disc_x4_kernel(D, F, kOne, kRolling, kCohesion)(hot.data(), w.s.blocks, o.pairs, w.table,
                                                          w.dt, begin, end, out, o.energy);
@@ -64,10 +67,12 @@ void same_outcome(const Outcome& a, const Outcome& b) {
   CHECK(same_bits(a.pairs.fn, b.pairs.fn));
   CHECK(same_bits(a.pairs.mr, b.pairs.mr));  // rolling springs (empty without rolling)
   CHECK(same_bits(a.sums, b.sums));
-  REQUIRE(a.foreign.size() == b.foreign.size());
-  for (std::size_t k = 0; k < a.foreign.size(); ++k) {
-    const ForeignForce &x = a.foreign[k], &y = b.foreign[k];
-    CHECK((x.j == y.j && std::memcmp(&x.fx, &y.fx, 3 * sizeof(double)) == 0));
+  for (const auto& [p, q] : {std::pair{&a.foreign, &b.foreign}, std::pair{&a.later, &b.later}}) {
+    REQUIRE(p->size() == q->size());
+    for (std::size_t k = 0; k < p->size(); ++k) {
+      const ForeignForce &x = (*p)[k], &y = (*q)[k];
+      CHECK((x.j == y.j && std::memcmp(&x.fx, &y.fx, 3 * sizeof(double)) == 0));
+    }
   }
   CHECK(std::memcmp(&a.energy.dissipated, &b.energy.dissipated, sizeof(double)) == 0);
   CHECK(a.energy.contacts == b.energy.contacts);
@@ -84,6 +89,7 @@ void compare_kernels(const World& w, const std::vector<HotBlock>& hot) {
     for (const std::int32_t own_end : {n, n / 2}) {  // n / 2: half the partners are foreign
       INFO("dashpot " << D << " friction " << F << " begin " << begin << " own_end " << own_end);
       const Outcome a = run_kernel<D, F, 1, kOne, kRolling, kCohesion>(w, hot, begin, np, own_end);
+      if (own_end < n) REQUIRE((!a.foreign.empty() && !a.later.empty()));  // both lists in use
       if (kOne && !kEffects) same_outcome(a, run_kernel<D, F, 2>(w, hot, begin, np, own_end));
       if (x4)
         same_outcome(a, run_kernel<D, F, 4, kOne, kRolling, kCohesion>(w, hot, begin, np, own_end));

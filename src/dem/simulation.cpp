@@ -610,7 +610,8 @@ std::size_t Simulation::memory_bytes() const {
   bytes += w.incidence.wall_offset.capacity() * 4;
   bytes +=
       w.pair_sums.capacity() * sizeof(BlockForce) + w.pair_chunk.capacity() * sizeof(std::size_t);
-  for (const auto& f : w.foreign) bytes += f.v.capacity() * sizeof(ForeignForce);
+  for (const auto& f : w.foreign)
+    bytes += (f.v.capacity() + f.later.capacity()) * sizeof(ForeignForce);
   bytes += (w.candidates.block_pairs.capacity() + w.candidates.wall_pairs.capacity() +
             w.candidates.scratch.capacity()) *
            8;

@@ -18,12 +18,23 @@
 namespace dem {
 
 PairScatter begin_block_chunk(World& w, std::size_t c) {
-  // The chunk's blocks start from zero; its foreign list from empty.
+  // The chunk's blocks start from zero; its foreign lists from empty.
   const std::size_t n = w.s.blocks.size(), b = c * kBlockChunk, e = std::min(n, b + kBlockChunk);
   std::fill(w.pair_sums.begin() + static_cast<std::ptrdiff_t>(b),
             w.pair_sums.begin() + static_cast<std::ptrdiff_t>(e), BlockForce{});
-  w.foreign[c].v.clear();
-  return {w.pair_sums.data(), static_cast<std::int32_t>(e), &w.foreign[c].v};
+  // The end of the thread range that holds the chunk (w.block_cut, this step's; all blocks when
+  // there is none).
+  std::size_t split = n;
+  const std::vector<std::size_t>& cut = w.block_cut;
+  for (std::size_t q = 1; q < cut.size(); ++q)
+    if (b < cut[q]) {
+      split = std::max(e, std::min(n, cut[q]));
+      break;
+    }
+  ForeignList& f = w.foreign[c];
+  f.v.clear(), f.later.clear();
+  f.split = static_cast<std::int32_t>(split);
+  return {w.pair_sums.data(), static_cast<std::int32_t>(e), f.split, &f.v, &f.later};
 }
 
 namespace {
@@ -206,6 +217,30 @@ void ContactStage::run(World& w) {
       w.chunk_time[uc] =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
+  // The pairs whose j lies beyond the chunk of their i: chunk by chunk, in pair order, once every
+  // chunk has run (the second parallel region below). With several threads each adds only into its
+  // own range of blocks, so each block still takes its forces in that order, and reads only the
+  // lists that can hold forces for its range: a chunk's first list holds j in [the chunk's end,
+  // split), the second j >= split (pair_scatter.hpp). So a thread reads its own chunks' first
+  // lists, which it wrote, and the earlier ranges' second lists, which are short.
+  BlockForce* sums = w.pair_sums.data();
+  const ForeignList* foreign = w.foreign.data();
+  auto add_foreign = [&](std::size_t b, std::size_t e) {
+    const std::size_t width = e - b;
+    auto add = [&](const std::vector<ForeignForce>& list) {
+      for (const ForeignForce& f : list) {
+        if (static_cast<std::size_t>(f.j) - b >= width) continue;  // not in [b, e)
+        BlockForce& s = sums[f.j];
+        s.fx += f.fx, s.fy += f.fy, s.tq += f.tq;
+      }
+    };
+    for (std::size_t c = 0; c < cb && c * kBlockChunk < e; ++c) {
+      const std::size_t chunk_end = std::min(n, (c + 1) * kBlockChunk);
+      const std::size_t split = static_cast<std::size_t>(foreign[c].split);
+      if (chunk_end < e && split > b) add(foreign[c].v);
+      if (split < e) add(foreign[c].later);
+    }
+  };
   const std::size_t *chunk_cut = w.chunk_cut.data(), *wall_cut = w.wall_cut.data();
 #pragma omp parallel num_threads(team) if (team > 1)
   {
@@ -217,6 +252,8 @@ void ContactStage::run(World& w) {
     for (std::ptrdiff_t c = static_cast<std::ptrdiff_t>(c1); c < chunks; ++c)
       chunk(static_cast<std::size_t>(c));
   }
+#pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
+  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(), add_foreign);
   if (timing) {  // each block chunk's time, with the wall chunks that start among its blocks
     for (std::size_t q = c0; q < c1; ++q)
       w.chunk_time[static_cast<std::size_t>(w.s.wall_contacts.block[(q - c0) * kChunk]) /
@@ -226,22 +263,6 @@ void ContactStage::run(World& w) {
       w.chunk_cost[c] =
           w.chunk_cost[c] < 0.0 ? w.chunk_time[c] : 0.75 * w.chunk_cost[c] + 0.25 * w.chunk_time[c];
   }
-  // The pairs whose j lies beyond the chunk of their i: chunk by chunk, in pair order. With
-  // several threads each reads every list but adds only into its own range of blocks, so each
-  // block still takes its forces in that order.
-  BlockForce* sums = w.pair_sums.data();
-  const ForeignList* foreign = w.foreign.data();
-#pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
-  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
-                [&](std::size_t b, std::size_t e) {
-                  const std::size_t width = e - b;
-                  for (std::size_t c = 0; c < cb; ++c)
-                    for (const ForeignForce& f : foreign[c].v) {
-                      if (static_cast<std::size_t>(f.j) - b >= width) continue;  // not in [b, e)
-                      BlockForce& s = sums[f.j];
-                      s.fx += f.fx, s.fy += f.fy, s.tq += f.tq;
-                    }
-                });
   double diss = 0.0;
   int contacts = 0;
   for (std::ptrdiff_t c = 0; c < chunks; ++c)
