@@ -5,7 +5,8 @@
 // lands on either, so a speed-up over "one thread", or a ratio of two codes run one after the
 // other, measures which core each run got as much as the code. The benchmarks therefore pin
 // one-thread runs to a named core (and both codes of a side-by-side round to the same core).
-// Linux only (sched_setaffinity); elsewhere pinning does nothing and says so.
+// Linux only (sched_setaffinity); elsewhere pin_calling_thread returns false and the benchmarks
+// run unpinned (and print no per-core figures).
 #pragma once
 #include <omp.h>
 

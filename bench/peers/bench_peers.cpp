@@ -206,7 +206,6 @@ int main(int argc, char** argv) {
   // The cores a round runs on (a child process inherits the calling thread's cores).
   const std::vector<int> all = bench::allowed_cpus();
   pinned = pinned && all.size() > 1 && bench::pin_calling_thread({all[0]});
-  auto round_core = [&](int round) { return all[static_cast<std::size_t>(round) % all.size()]; };
   if (pinned)
     std::printf(
         "  both codes of a round pinned to one core, the cores in turn (%s); skin sweep "
@@ -234,7 +233,7 @@ int main(int argc, char** argv) {
               "KE (J)", "contacts");
   std::vector<std::vector<double>> core_ratios(all.size());
   for (int round = 1; round <= rounds; ++round) {
-    const int core = round_core(round - 1);
+    const int core = all[static_cast<std::size_t>(round - 1) % all.size()];
     if (pinned) {
       bench::pin_calling_thread({core});
       std::printf("%-6d core %d\n", round, core);
