@@ -1,10 +1,10 @@
 // bench_effects: what each optional effect costs, on the benchmark's settled 40,000-disc pile
-// (bench/pile.hpp). For rolling resistance, cohesion, pore fluid and a moving wall: (a) the
-// scene that never mentions it, (b) the effect present but off (a zero coefficient, a fluid of
-// density 0, a wall velocity of {0, 0}), (c) the effect on. Prints throughput (million
-// particle-steps per second), the stages, and whether (a) and (b) end bit-identical. On a
-// shared machine timings are noisy: each effect's three runs are repeated `repeat` times,
-// interleaved (a b c a b c ...), and the best and the median of each are reported.
+// (bench/pile.hpp). For rolling resistance, cohesion, pore fluid, local damping and a moving
+// wall: (a) the scene that never mentions it, (b) the effect present but off (a zero
+// coefficient, a fluid of density 0, a wall velocity of {0, 0}), (c) the effect on. Prints
+// throughput (million particle-steps per second), the stages, and whether (a) and (b) end
+// bit-identical. On a shared machine timings are noisy: each effect's three runs are repeated
+// `repeat` times, interleaved (a b c a b c ...), and the best and the median of each are reported.
 // Usage: bench_effects [N=40000] [steps=500] [threads=1] [repeat=3]
 #include <algorithm>
 #include <chrono>
@@ -68,6 +68,15 @@ int main(int argc, char** argv) {
          dem::FluidSpec f;
          f.level = 0.5 * top;  // half the pile submerged, some discs cut by the surface
          s.set_fluid(f);
+       }},
+      {"local damping",
+       [](dem::Scene& s) {
+         s.settings.damping = dem::DampingKind::Local;
+         s.settings.damping_value = 0.0;
+       },
+       [](dem::Scene& s) {
+         s.settings.damping = dem::DampingKind::Local;
+         s.settings.damping_value = 0.7;
        }},
       {"moving wall",
        [](dem::Scene& s) {

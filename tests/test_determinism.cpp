@@ -144,23 +144,30 @@ TEST_CASE("bit-identical with 1 and 2 threads where the loops really run in para
 
 // Fewer blocks than the per-block loops' own threshold, more pairs than the contact stage's: the
 // per-block loops follow the contact stage onto the threads (block_ranges.cpp), over ranges cut
-// at the edges of only a few block chunks.
+// at the edges of only a few block chunks. With the effects, so do the damping's chunks, the
+// fluid's loop and the polygons' vertices (and adaptive damping's two passes over the chunks).
 TEST_CASE("bit-identical on one to three threads where only the pair count is above the threshold",
           "[determinism]") {
-  const Scene s = big_pile(false, 60);  // 9,600 discs
-  REQUIRE(s.blocks.size() < 16384);
-  {
-    SimulationOptions o;
-    o.threads = 2;
-    Simulation sim(s, o);
-    sim.run(1);
-    REQUIRE(sim.world().s.pairs.size() + sim.world().s.wall_contacts.size() > 16384);
-    REQUIRE(sim.world().contact_team == 2);
+  for (const int variant : {0, 1, 2}) {
+    INFO((variant == 0   ? "discs"
+          : variant == 1 ? "rolling, cohesion, polygons, local damping, fluid"
+                         : "discs, adaptive damping"));
+    Scene s = big_pile(variant == 1, 60);  // 9,600 discs (+ 40 squares)
+    if (variant == 2) s.settings.damping = DampingKind::Adaptive, s.settings.damping_value = 0.5;
+    REQUIRE(s.blocks.size() < 16384);
+    {
+      SimulationOptions o;
+      o.threads = 2;
+      Simulation sim(s, o);
+      sim.run(1);
+      REQUIRE(sim.world().s.pairs.size() + sim.world().s.wall_contacts.size() > 16384);
+      REQUIRE(sim.world().contact_team == 2);
+    }
+    const Tallies one = tallies_after(s, 1, 150);
+    REQUIRE(one.searches > 1);
+    check_same(tallies_after(s, 2, 150), one);
+    check_same(tallies_after(s, 3, 150), one);
   }
-  const Tallies one = tallies_after(s, 1, 150);
-  REQUIRE(one.searches > 1);
-  check_same(tallies_after(s, 2, 150), one);
-  check_same(tallies_after(s, 3, 150), one);
   omp_set_num_threads(1);
 }
 

@@ -1,4 +1,5 @@
-// Which blocks each thread works on in the per-block loops (drift, force gather, kick).
+// Which blocks each thread works on in the per-block loops (drift, force gather, kick, and the
+// effects' loops: damping, pore fluid, polygon vertices).
 // Rationale: on this kind of machine a cache line written by one core and read by the other
 // costs 1.3-2 times a line the reader wrote itself, and the step passes the same blocks through
 // several loops. So every loop gives a thread the same blocks: the contiguous ranges whose disc
@@ -31,6 +32,16 @@ BlockRanges block_ranges(World& w);
 template <class F>
 void for_my_ranges(const BlockRanges& r, int thread, int team, F&& f) {
   for (int q = thread; q < r.count; q += team) f(r.at[q], r.at[q + 1]);
+}
+
+// The same for loops over fixed chunks of `chunk` blocks (a chunk's result summed as one, so a
+// chunk must not be split): calls f(c) for each chunk c whose first block lies in this thread's
+// ranges. The contact stage's cut falls on kBlockChunk edges, so with that chunk size a thread's
+// chunks are exactly its blocks.
+template <class F>
+void for_my_chunks(const BlockRanges& r, std::size_t chunk, int thread, int team, F&& f) {
+  for (int q = thread; q < r.count; q += team)
+    for (std::size_t c = (r.at[q] + chunk - 1) / chunk; c * chunk < r.at[q + 1]; ++c) f(c);
 }
 
 }  // namespace dem

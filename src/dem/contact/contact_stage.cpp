@@ -173,7 +173,6 @@ void ContactStage::run(World& w) {
   const std::ptrdiff_t work = static_cast<std::ptrdiff_t>(np + nw + kPolyWeight * (npp + npw));
   const std::size_t c0 = cb, c1 = c0 + cw, c2 = c1 + cpp;
   const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>(c2 + cpw);
-  if (poly_pairs_) update_poly_world(w);
   // Which thread takes which chunks: each a contiguous range of block chunks with their disc
   // pairs and the wall chunks that start among its blocks, cut so that every range takes about
   // the same time (cut_work; block_ranges.hpp: the per-block loops use the same ranges).
@@ -182,6 +181,7 @@ void ContactStage::run(World& w) {
   w.contact_team = team;  // the per-block loops follow (block_ranges.cpp)
   cut_work(w, cb, team);
   const BlockRanges ranges = block_ranges(w);
+  if (poly_pairs_) update_poly_world(w);               // on the same threads and ranges
   if (w.hot_step != w.s.steps || w.hot.size() != n) {  // the drift did not write it this step
     w.hot.resize(n);
     HotBlock* hot = w.hot.data();

@@ -1,9 +1,11 @@
 // Instantiations of the polygon kernels for the contact stage, and the per-step world vertices.
 #include "contact/poly_kernels.hpp"
 
+#include <omp.h>
+
+#include "block_ranges.hpp"
 #include "contact/poly_pairs.hpp"
 #include "contact/poly_wall.hpp"
-#include "parallel.hpp"
 #include "world.hpp"
 
 namespace dem {
@@ -36,16 +38,20 @@ void update_poly_world(World& w) {
   const ShapeStore& S = w.s.shapes;
   w.poly_world.resize(S.local.size());
   Vec2* out = w.poly_world.data();
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(B.size());
-#pragma omp parallel for schedule(static) if (n > kParallelBlocks)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const int s = B.shape[k];
-    if (s < 0) continue;
-    double sn, cs;
-    sin_cos(B.angle[k], sn, cs);
-    const Vec2 c{B.x[k], B.y[k]};
-    for (int v = S.offset[s]; v < S.offset[s + 1]; ++v) out[v] = c + rotate(S.local[v], sn, cs);
-  }
+  const BlockRanges ranges = block_ranges(w);  // each block's vertices are its own
+#pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
+  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                [&](std::size_t b, std::size_t e) {
+                  for (std::size_t k = b; k < e; ++k) {
+                    const int s = B.shape[k];
+                    if (s < 0) continue;
+                    double sn, cs;
+                    sin_cos(B.angle[k], sn, cs);
+                    const Vec2 c{B.x[k], B.y[k]};
+                    for (int v = S.offset[s]; v < S.offset[s + 1]; ++v)
+                      out[v] = c + rotate(S.local[v], sn, cs);
+                  }
+                });
 }
 
 }  // namespace dem

@@ -1,11 +1,14 @@
 #include "effects/damping.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "block_ranges.hpp"
+#include "contact/pair_scatter.hpp"
 #include "effects/damping_blocks.hpp"
-#include "parallel.hpp"
 #include "simd.hpp"
 #include "world.hpp"
 
@@ -15,14 +18,17 @@ namespace {
 
 // Runs f(b, e) -> dissipated power for each fixed block chunk [b, e) (kBlockChunk,
 // contact/pair_scatter.hpp); returns the total (W), summed chunk by chunk so the result does
-// not depend on the thread count.
+// not depend on the thread count. Each thread takes the chunks of its blocks in the other
+// per-block loops (block_ranges.hpp), on as many threads as the contact stage.
 template <class F>
-double chunked_power(std::size_t n, F&& f) {
-  const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>((n + kBlockChunk - 1) / kBlockChunk);
-  std::vector<double> part(chunks, 0.0);
-#pragma omp parallel for schedule(static) if (static_cast <std::ptrdiff_t>(n) > kParallelBlocks)
-  for (std::ptrdiff_t c = 0; c < chunks; ++c)
-    part[c] = f(c * kBlockChunk, std::min(n, (c + 1) * kBlockChunk));
+double chunked_power(World& w, F&& f) {
+  const std::size_t n = w.s.blocks.size();
+  std::vector<double> part((n + kBlockChunk - 1) / kBlockChunk, 0.0);
+  const BlockRanges ranges = block_ranges(w);
+#pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
+  for_my_chunks(
+      ranges, kBlockChunk, omp_get_thread_num(), omp_get_num_threads(),
+      [&](std::size_t c) { part[c] = f(c * kBlockChunk, std::min(n, (c + 1) * kBlockChunk)); });
   double total = 0.0;
   for (double p : part) total += p;
   return total;
@@ -45,10 +51,10 @@ DampRange viscous_scalar() {
 
 // Viscous damping with coefficient c (1/s) on every block: F = -c m v, T = -c I omega, added to
 // the forces; returns the power it absorbs (W). ViscousDamping and AdaptiveDamping share it.
-double viscous_power(BlockArrays& B, DampRange loop, double c, double h) {
-  const DampArrays A(B);
+double viscous_power(World& w, DampRange loop, double c, double h) {
+  const DampArrays A(w.s.blocks);
   return chunked_power(
-      B.size(), [A, loop, c, h](std::size_t b, std::size_t e) { return loop(A, c, h, b, e); });
+      w, [A, loop, c, h](std::size_t b, std::size_t e) { return loop(A, c, h, b, e); });
 }
 }  // namespace
 
@@ -65,18 +71,18 @@ void LocalDamping::run(World& w) {
   const double a = alpha_, h = 0.5 * w.dt;
   const DampRange loop = loop_;
   const double p = chunked_power(
-      B.size(), [A, loop, a, h](std::size_t b, std::size_t e) { return loop(A, a, h, b, e); });
+      w, [A, loop, a, h](std::size_t b, std::size_t e) { return loop(A, a, h, b, e); });
   w.s.energy.dissipated += p * w.dt;
 }
 
 void ViscousDamping::run(World& w) {
-  w.s.energy.dissipated += viscous_power(w.s.blocks, loop_, c_, 0.5 * w.dt) * w.dt;
+  w.s.energy.dissipated += viscous_power(w, loop_, c_, 0.5 * w.dt) * w.dt;
 }
 
 void AdaptiveDamping::run(World& w) {
   BlockArrays& B = w.s.blocks;
   // Twice the kinetic energy (mid-step velocities) and the power the current c absorbs.
-  const double two_ke = chunked_power(B.size(), [&](std::size_t b, std::size_t e) {
+  const double two_ke = chunked_power(w, [&](std::size_t b, std::size_t e) {
     double sum = 0.0;
     for (std::size_t k = b; k < e; ++k) {
       const double inertia = B.inv_inertia[k] > 0.0 ? 1.0 / B.inv_inertia[k] : 0.0;
@@ -95,7 +101,7 @@ void AdaptiveDamping::run(World& w) {
       c *= 0.95;
   }
   w.s.last_kinetic = 0.5 * two_ke;
-  w.s.energy.dissipated += viscous_power(B, loop_, c, 0.5 * w.dt) * w.dt;
+  w.s.energy.dissipated += viscous_power(w, loop_, c, 0.5 * w.dt) * w.dt;
 }
 
 }  // namespace dem

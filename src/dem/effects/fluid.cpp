@@ -1,12 +1,14 @@
 #include "effects/fluid.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "block_ranges.hpp"
 #include "effects/fluid_blocks.hpp"
 #include "geometry/polygon.hpp"
-#include "parallel.hpp"
 #include "simd.hpp"
 #include "world.hpp"
 
@@ -68,15 +70,14 @@ void FluidStage::run(World& w) {
   a.rho = f_.density, a.level = f_.level, a.L = w.scene.settings.thickness, a.dt = w.dt;
   a.quad = f_.drag == DragLaw::Linear ? 0.0 : 0.5 * a.rho * f_.cd * a.L;  // times D |u|
   a.lin = f_.drag == DragLaw::Quadratic ? 0.0 : f_.linear * f_.viscosity * a.L;
-  // Fixed pieces of 1,024 blocks (a multiple of four): each block's result is its own, so the
-  // pieces, their loop and their thread change nothing.
-  constexpr std::size_t kPiece = 1024;
-  const std::ptrdiff_t pieces = static_cast<std::ptrdiff_t>((n + kPiece - 1) / kPiece);
+  // Each block's result is its own (the four-lane loop gives the scalar bits), so the ranges and
+  // their threads change nothing: the other per-block loops' ranges (block_ranges.hpp), on as many
+  // threads as the contact stage.
   const FluidRange loop = x4_ ? x4_ : fluid_blocks;
-#pragma omp parallel for schedule(static) if (static_cast <std::ptrdiff_t>(n) > kParallelBlocks)
-  for (std::ptrdiff_t q = 0; q < pieces; ++q)
-    loop(a, static_cast<std::size_t>(q) * kPiece,
-         std::min(n, (static_cast<std::size_t>(q) + 1) * kPiece));
+  const BlockRanges ranges = block_ranges(w);
+#pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
+  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                [&](std::size_t b, std::size_t e) { loop(a, b, e); });
   double diss = 0.0, work = 0.0;
   for (std::size_t k = 0; k < n; ++k) diss += diss_[k], work += work_[k];
   w.s.energy.dissipated += diss;
