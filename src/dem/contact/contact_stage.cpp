@@ -80,6 +80,8 @@ namespace {
 // time is what its pairs and wall chunks took over the last steps (w.chunk_cost, smoothed):
 // pairs differ in cost (far apart, touching, in the step's window), so equal counts are not
 // equal work; before any timing, the counts of disc pairs plus wall contacts.
+constexpr double kCutSlack = 0.03;
+
 void cut_work(World& w, std::size_t cb, int team) {
   const std::size_t n = w.s.blocks.size(), nw = w.s.wall_contacts.size();
   const std::size_t t = static_cast<std::size_t>(team);
@@ -95,18 +97,36 @@ void cut_work(World& w, std::size_t cb, int team) {
                             (walls_known ? static_cast<std::size_t>(woff[e] - woff[b]) : 0));
     pre[c + 1] = pre[c] + (timed ? w.chunk_cost[c] : count);
   }
-  w.chunk_cut.assign(t + 1, cb);
-  w.block_cut.assign(t + 1, n);
-  w.wall_cut.assign(t + 1, (nw + kChunk - 1) / kChunk);
-  w.chunk_cut[0] = w.block_cut[0] = w.wall_cut[0] = 0;
+  // The nearest chunk edge to each equal share of the work.
+  std::vector<std::size_t> edge(t + 1, cb);
+  edge[0] = 0;
   const double total = pre[cb];
   std::size_t c = 0;
   for (std::size_t q = 1; q < t; ++q) {
     const double goal = total * static_cast<double>(q) / static_cast<double>(t);
     while (c < cb && pre[c + 1] <= goal) ++c;
     if (c < cb && goal - pre[c] > pre[c + 1] - goal) ++c;  // the nearer chunk edge
-    w.chunk_cut[q] = c;
-    w.block_cut[q] = std::min(n, c * kBlockChunk);
+    edge[q] = c;
+  }
+  // Last step's cut stays while its longest range is within kCutSlack of the new cut's: moving
+  // an edge moves a chunk's blocks, with their lines, from one core's caches to the other's, and
+  // the measured times are noisy (docs/performance.md, Threads: the cut at 40,000 discs moved 64
+  // times in 1,000 steps without this).
+  const std::vector<std::size_t>& last = w.chunk_cut;
+  if (timed && last.size() == t + 1 && last.back() == cb) {
+    auto longest = [&](const std::vector<std::size_t>& e) {
+      double m = 0.0;
+      for (std::size_t q = 0; q < t; ++q) m = std::max(m, pre[e[q + 1]] - pre[e[q]]);
+      return m;
+    };
+    if (longest(last) <= (1.0 + kCutSlack) * longest(edge)) edge = last;
+  }
+  w.chunk_cut = edge;
+  w.block_cut.assign(t + 1, n);
+  w.wall_cut.assign(t + 1, (nw + kChunk - 1) / kChunk);
+  w.block_cut[0] = w.wall_cut[0] = 0;
+  for (std::size_t q = 1; q < t; ++q) {
+    w.block_cut[q] = std::min(n, edge[q] * kBlockChunk);
     const std::size_t first = walls_known ? static_cast<std::size_t>(woff[w.block_cut[q]]) : nw;
     w.wall_cut[q] = (first + kChunk - 1) / kChunk;
   }
@@ -260,8 +280,12 @@ void ContactStage::run(World& w) {
                    kBlockChunk] += w.chunk_time[q];
     if (w.chunk_cost.size() != cb) w.chunk_cost.assign(cb, -1.0);
     for (std::size_t c = 0; c < cb; ++c)
+      // A time more than twice the smoothed one counts as twice it: a thread held up once (the
+      // machine is shared) does not move the cut far for the steps after.
       w.chunk_cost[c] =
-          w.chunk_cost[c] < 0.0 ? w.chunk_time[c] : 0.75 * w.chunk_cost[c] + 0.25 * w.chunk_time[c];
+          w.chunk_cost[c] < 0.0
+              ? w.chunk_time[c]
+              : 0.75 * w.chunk_cost[c] + 0.25 * std::min(w.chunk_time[c], 2.0 * w.chunk_cost[c]);
   }
   double diss = 0.0;
   int contacts = 0;
