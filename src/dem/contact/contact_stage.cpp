@@ -73,6 +73,9 @@ void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {
 }  // namespace
 
 namespace {
+// How much longer than the best cut's longest range last step's may be and still be kept.
+constexpr double kCutSlack = 0.03;
+
 // The contact stage's cut: w.chunk_cut (team + 1 block chunk indices) so each range of chunks
 // takes about the same time, the same cut in blocks into w.block_cut (block_ranges.hpp), and
 // w.wall_cut (team + 1 wall chunk indices), each wall chunk going to the range that holds its
@@ -80,8 +83,6 @@ namespace {
 // time is what its pairs and wall chunks took over the last steps (w.chunk_cost, smoothed):
 // pairs differ in cost (far apart, touching, in the step's window), so equal counts are not
 // equal work; before any timing, the counts of disc pairs plus wall contacts.
-constexpr double kCutSlack = 0.03;
-
 void cut_work(World& w, std::size_t cb, int team) {
   const std::size_t n = w.s.blocks.size(), nw = w.s.wall_contacts.size();
   const std::size_t t = static_cast<std::size_t>(team);
@@ -110,8 +111,8 @@ void cut_work(World& w, std::size_t cb, int team) {
   }
   // Last step's cut stays while its longest range is within kCutSlack of the new cut's: moving
   // an edge moves a chunk's blocks, with their lines, from one core's caches to the other's, and
-  // the measured times are noisy (docs/performance.md, Threads: the cut at 40,000 discs moved 64
-  // times in 1,000 steps without this).
+  // the measured times are noisy (docs/performance.md, Threads: at 40,000 discs on two threads
+  // the cut moved 50-92 times in 1,000 steps without this, 2-6 times with it).
   const std::vector<std::size_t>& last = w.chunk_cut;
   if (timed && last.size() == t + 1 && last.back() == cb) {
     auto longest = [&](const std::vector<std::size_t>& e) {
