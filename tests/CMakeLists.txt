@@ -38,6 +38,7 @@ sand_test(test_pair_kernel unit)
 sand_test(test_block_loops unit)
 sand_test(test_energy unit)
 sand_test(test_determinism unit)
+sand_test(test_contact_cut unit)
 # Two OpenMP threads on a machine that is running other tests: sleep at barriers, not spin.
 set_tests_properties(test_determinism PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 sand_test(test_walls unit)

@@ -72,10 +72,6 @@ void walls_kernel(World& w, std::size_t b, std::size_t e, KernelEnergy& en) {
 }
 }  // namespace
 
-namespace {
-// How much longer than the best cut's longest range last step's may be and still be kept.
-constexpr double kCutSlack = 0.03;
-
 // The contact stage's cut: w.chunk_cut (team + 1 block chunk indices) so each range of chunks
 // takes about the same time, the same cut in blocks into w.block_cut (block_ranges.hpp), and
 // w.wall_cut (team + 1 wall chunk indices), each wall chunk going to the range that holds its
@@ -132,7 +128,6 @@ void cut_work(World& w, std::size_t cb, int team) {
     w.wall_cut[q] = (first + kChunk - 1) / kChunk;
   }
 }
-}  // namespace
 
 ContactStage::ContactStage(const World& w) {
   // Every disc of one material (pair_params.hpp: disc_material): its parameters are hoisted out of
@@ -281,12 +276,7 @@ void ContactStage::run(World& w) {
                    kBlockChunk] += w.chunk_time[q];
     if (w.chunk_cost.size() != cb) w.chunk_cost.assign(cb, -1.0);
     for (std::size_t c = 0; c < cb; ++c)
-      // A time more than twice the smoothed one counts as twice it: a thread held up once (the
-      // machine is shared) does not move the cut far for the steps after.
-      w.chunk_cost[c] =
-          w.chunk_cost[c] < 0.0
-              ? w.chunk_time[c]
-              : 0.75 * w.chunk_cost[c] + 0.25 * std::min(w.chunk_time[c], 2.0 * w.chunk_cost[c]);
+      w.chunk_cost[c] = smoothed_chunk_cost(w.chunk_cost[c], w.chunk_time[c]);
   }
   double diss = 0.0;
   int contacts = 0;

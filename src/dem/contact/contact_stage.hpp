@@ -22,6 +22,21 @@ struct GatherArrays;  // contact/force_gather.hpp
 using GatherRange = bool (*)(const World& w, const GatherArrays a, double gx, double gy, double h,
                              std::size_t first, std::size_t last);
 
+// The contact stage's cut for `team` threads over the `cb` block chunks, from this step's pair
+// counts (w.pair_chunk) or, once timed, the chunks' smoothed times (w.chunk_cost): into
+// w.chunk_cut, w.block_cut and w.wall_cut (contact_stage.cpp). Last step's cut stays while its
+// longest range is within kCutSlack of the best cut's.
+inline constexpr double kCutSlack = 0.03;
+void cut_work(World& w, std::size_t cb, int team);
+
+// A chunk's smoothed time after a step that took `time` (s): the cost so far (negative: none
+// yet) moved a quarter of the way, a time over twice the cost counting as twice it, so that a
+// thread held up once (the machine is shared) does not move the cut far for the steps after.
+inline double smoothed_chunk_cost(double cost, double time) {
+  if (cost < 0.0) return time;
+  return 0.75 * cost + 0.25 * (time < 2.0 * cost ? time : 2.0 * cost);
+}
+
 class ContactStage final : public Stage {
  public:
   explicit ContactStage(const World& w);
