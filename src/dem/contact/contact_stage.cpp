@@ -109,21 +109,20 @@ void cut_work(World& w, std::size_t cb, int team) {
   // an edge moves a chunk's blocks, with their lines, from one core's caches to the other's, and
   // the measured times are noisy (docs/performance.md, Threads: at 40,000 discs on two threads
   // the cut moved 50-92 times in 1,000 steps without this, 2-6 times with it).
+  auto longest = [&](const std::vector<std::size_t>& e) {
+    double m = 0.0;
+    for (std::size_t q = 0; q < t; ++q) m = std::max(m, pre[e[q + 1]] - pre[e[q]]);
+    return m;
+  };
   const std::vector<std::size_t>& last = w.chunk_cut;
-  if (timed && last.size() == t + 1 && last.back() == cb) {
-    auto longest = [&](const std::vector<std::size_t>& e) {
-      double m = 0.0;
-      for (std::size_t q = 0; q < t; ++q) m = std::max(m, pre[e[q + 1]] - pre[e[q]]);
-      return m;
-    };
-    if (longest(last) <= (1.0 + kCutSlack) * longest(edge)) edge = last;
-  }
-  w.chunk_cut = edge;
+  const bool keep = timed && last.size() == t + 1 && last.back() == cb &&
+                    longest(last) <= (1.0 + kCutSlack) * longest(edge);
+  if (!keep) w.chunk_cut.swap(edge);
   w.block_cut.assign(t + 1, n);
   w.wall_cut.assign(t + 1, (nw + kChunk - 1) / kChunk);
   w.block_cut[0] = w.wall_cut[0] = 0;
   for (std::size_t q = 1; q < t; ++q) {
-    w.block_cut[q] = std::min(n, edge[q] * kBlockChunk);
+    w.block_cut[q] = std::min(n, w.chunk_cut[q] * kBlockChunk);
     const std::size_t first = walls_known ? static_cast<std::size_t>(woff[w.block_cut[q]]) : nw;
     w.wall_cut[q] = (first + kChunk - 1) / kChunk;
   }
