@@ -39,6 +39,7 @@ sand_test(test_block_loops unit)
 sand_test(test_energy unit)
 sand_test(test_determinism unit)
 sand_test(test_contact_cut unit)
+sand_test(test_kick_drift unit)
 # Two OpenMP threads on a machine that is running other tests: sleep at barriers, not spin.
 set_tests_properties(test_determinism PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 sand_test(test_walls unit)

@@ -31,6 +31,7 @@ add_library(sand_dem STATIC
   integrate/leapfrog.cpp
   integrate/drift_blocks_x4.cpp
   integrate/kick_blocks_x4.cpp
+  integrate/kick_drift_x4.cpp
   block_ranges.cpp
   probe/energy.cpp
   probe/cost_estimate.cpp

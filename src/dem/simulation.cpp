@@ -312,6 +312,15 @@ void Simulation::build(State* restored) {
     probes_ = std::make_unique<ProbeSet>(sc.probes, w);
     stages_.push_back(std::make_unique<ProbeStage>(*probes_));
   }
+  // A run's steps may leave their closing kick to the next step's drift (integrate/kick_drift.hpp)
+  // when nothing between the force stage and the next drift reads the blocks: no stage but the
+  // drift, re-ordering, the search, the contacts and the forces with the kick.
+  defer_ok_ = std::all_of(stages_.begin(), stages_.end(), [](const std::unique_ptr<Stage>& st) {
+    const Stage* p = st.get();
+    return dynamic_cast<const DriftStage*>(p) || dynamic_cast<const ReorderStage*>(p) ||
+           dynamic_cast<const SearchStage*>(p) || dynamic_cast<const ContactStage*>(p) ||
+           dynamic_cast<const ForceStage*>(p);
+  });
 
   if (!restored) {
     // Forces at the initial positions, for the first half kick.
@@ -340,6 +349,7 @@ void Simulation::step() {
     }
     if (opt_.guard_every > 0 && w.s.steps % opt_.guard_every == 0) guard();
   } catch (const UnstableError&) {
+    w.defer_kick = w.kick_pending = false;
     w.s = *last_good_;
     w.walls = *last_good_walls_;
     w.need_search = true;
@@ -386,8 +396,22 @@ void Simulation::guard() {
 }
 
 std::uint64_t Simulation::run(std::uint64_t n, const std::function<bool()>& after) {
+  World& w = *w_;
   for (std::uint64_t k = 0; k < n; ++k) {
-    step();
+    // A step that the run's next step follows with nothing looking in between (no `after`, no
+    // energy check at its end) leaves its kick to the next drift: the same bits in one pass over
+    // the blocks instead of two (integrate/kick_drift.hpp). The run's last step kicks itself, so
+    // a run ends with the state whole.
+    const std::uint64_t next = w.s.steps + 1;
+    w.defer_kick =
+        defer_ok_ && !after && k + 1 < n && !(opt_.guard_every > 0 && next % opt_.guard_every == 0);
+    try {
+      step();
+    } catch (...) {
+      w.defer_kick = false;
+      throw;
+    }
+    w.defer_kick = false;
     if (after && !after()) return k + 1;
   }
   return n;

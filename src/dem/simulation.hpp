@@ -111,6 +111,7 @@ class Simulation {
   std::unique_ptr<State> last_good_;
   std::unique_ptr<WallPieces> last_good_walls_;
   SimulationOptions opt_;
+  bool defer_ok_ = false;  // run may leave a step's kick to the next drift (run, in the .cpp)
   std::unique_ptr<ProbeSet> probes_;
   mutable std::vector<std::int32_t> slot_of_id_;  // index_of's cache: id -> index (may be stale)
 };

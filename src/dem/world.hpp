@@ -66,6 +66,13 @@ struct World {
   std::vector<double> stiffness_sum;  // contact_critical_dt's scratch, reused
   Incidence incidence;
   bool need_search = true;
+  // Set by Simulation::run for a step that another step of the run follows unobserved: the force
+  // stage then leaves its kick (and the gather into fx, fy, torque) to the next drift, which does
+  // both in its own pass (integrate/kick_drift.hpp); kick_pending says it is left, pending_h its
+  // half step.
+  bool defer_kick = false, kick_pending = false;
+  double pending_h = 0.0;
+  std::uint64_t deferred_kicks = 0;  // kicks done by the next drift, since the build (tests)
   // Since the last search: the walls' travel (m, the fastest moving wall's speed times the time)
   // and a bound on the largest displacement of a block from its position then (search_x,
   // search_y; leapfrog.cpp measures it when the bound reaches half the margin).

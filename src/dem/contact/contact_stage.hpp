@@ -65,6 +65,9 @@ class ForceStage final : public Stage {
   bool gravity_ = false;
   bool polygons_ = false;
   bool kick_ = false;
+  // The kick may wait for the next drift (World::defer_kick): with the kick, four lanes, no
+  // polygons (integrate/kick_drift.hpp).
+  bool defers_ = false;
   // The four-block gathers (with and without the kick) where the processor has AVX2
   // (contact/force_gather.hpp); nullptr: the two-block loop.
   GatherRange x4_kick_ = nullptr, x4_forces_ = nullptr;

@@ -27,6 +27,9 @@ struct GatherArrays {
   double *vx, *vy, *om;
 };
 
+// The gather's arrays in `w` (force_stage.cpp; the deferred kick of integrate/kick_drift.hpp).
+GatherArrays gather_arrays(World& w);
+
 // Block k, alone: its sums in the stage's order (above). True when the kick left a value that is
 // not finite.
 template <bool kGravity, bool kPolygons, bool kKick>

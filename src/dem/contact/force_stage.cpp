@@ -8,6 +8,7 @@
 #include "block_ranges.hpp"
 #include "contact/contact_stage.hpp"
 #include "contact/force_gather.hpp"
+#include "integrate/kick_drift.hpp"
 #include "integrate/leapfrog.hpp"
 #include "simd.hpp"
 
@@ -21,30 +22,35 @@ ForceStage::ForceStage(const World& w, bool kick) {
     x4_kick_ = gather_blocks_x4_kernel(gravity_, true);
     x4_forces_ = gather_blocks_x4_kernel(gravity_, false);
   }
+  defers_ = kick_ && x4_kick_ != nullptr && kick_drift_x4_kernel(gravity_) != nullptr;
   name_ = gravity_ ? "forces + gravity" : "forces";
   if (kick_) name_ += " + kick";
+}
+
+GatherArrays gather_arrays(World& w) {
+  BlockArrays& B = w.s.blocks;
+  const WallContacts& C = w.s.wall_contacts;
+  return {w.incidence.wall_offset.data(),
+          C.active.data(),
+          w.pair_sums.data(),
+          C.fx.data(),
+          C.fy.data(),
+          C.tq.data(),
+          B.fx.data(),
+          B.fy.data(),
+          B.torque.data(),
+          B.mass.data(),
+          B.inv_mass.data(),
+          B.inv_inertia.data(),
+          B.vx.data(),
+          B.vy.data(),
+          B.spin.data()};
 }
 
 namespace {
 template <bool kGravity, bool kPolygons, bool kKick>
 void gather(World& w, GatherRange x4) {
-  BlockArrays& B = w.s.blocks;
-  const WallContacts& C = w.s.wall_contacts;
-  const GatherArrays a{w.incidence.wall_offset.data(),
-                       C.active.data(),
-                       w.pair_sums.data(),
-                       C.fx.data(),
-                       C.fy.data(),
-                       C.tq.data(),
-                       B.fx.data(),
-                       B.fy.data(),
-                       B.torque.data(),
-                       B.mass.data(),
-                       B.inv_mass.data(),
-                       B.inv_inertia.data(),
-                       B.vx.data(),
-                       B.vy.data(),
-                       B.spin.data()};
+  const GatherArrays a = gather_arrays(w);
   const double gx = w.scene.settings.gravity.x, gy = w.scene.settings.gravity.y;
   const double h = 0.5 * w.dt;  // the kick's half step
   int bad = 0;
@@ -71,6 +77,11 @@ void pick_gather(World& w, bool gravity, bool polygons, GatherRange x4) {
 }  // namespace
 
 void ForceStage::run(World& w) {
+  if (defers_ && w.defer_kick) {  // the next drift gathers and kicks (integrate/kick_drift.hpp)
+    w.kick_pending = true;
+    w.pending_h = 0.5 * w.dt;
+    return;
+  }
   if (kick_)
     pick_gather<true>(w, gravity_, polygons_, x4_kick_);
   else

@@ -3,10 +3,12 @@
 #include <omp.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "block_ranges.hpp"
 #include "integrate/drift_blocks.hpp"
 #include "integrate/kick_blocks.hpp"
+#include "integrate/kick_drift.hpp"
 #include "parallel.hpp"
 #include "simd.hpp"
 #include "unstable.hpp"
@@ -14,14 +16,18 @@
 
 namespace dem {
 
-DriftStage::DriftStage() : x4_(simd_lanes() >= 4 ? drift_blocks_x4_kernel() : nullptr) {}
+DriftStage::DriftStage() : x4_(simd_lanes() >= 4 ? drift_blocks_x4_kernel() : nullptr) {
+  if (simd_lanes() >= 4) kick_drift_[0] = kick_drift_x4_kernel(false);
+  if (simd_lanes() >= 4) kick_drift_[1] = kick_drift_x4_kernel(true);
+}
 
-void throw_if_not_finite(const World& w) {
+void throw_if_not_finite(const World& w, bool velocities_first) {
   const BlockArrays& B = w.s.blocks;
+  const char* names[5] = {"position x", "position y", "velocity x", "velocity y", "spin"};
+  const int order[2][5] = {{0, 1, 2, 3, 4}, {2, 3, 4, 0, 1}};
   for (std::size_t k = 0; k < B.size(); ++k) {
     const double v[5] = {B.x[k], B.y[k], B.vx[k], B.vy[k], B.spin[k]};
-    const char* names[5] = {"position x", "position y", "velocity x", "velocity y", "spin"};
-    for (int q = 0; q < 5; ++q)
+    for (const int q : order[velocities_first ? 1 : 0])
       if (!std::isfinite(v[q]))
         throw UnstableError(w.s.steps, B.id[k], std::string(names[q]) + " is not finite");
   }
@@ -54,14 +60,34 @@ void DriftStage::run(World& w) {
   // all the check needs, whatever its rounding, so the threads may add in any order).
   double sum = 0.0;
   const BlockRanges ranges = block_ranges(w);
+  const Vec2 g = w.scene.settings.gravity;
+  const KickDriftRange kick_drift = kick_drift_[g.x != 0.0 || g.y != 0.0 ? 1 : 0];
+  if (w.kick_pending && kick_drift) {
+    // The last step's gather and kick, then this drift, in one pass (integrate/kick_drift.hpp).
+    w.kick_pending = false;
+    ++w.deferred_kicks;
+    const GatherArrays ga = gather_arrays(w);
+    const double hk = w.pending_h;
+    int bad = 0;
+#pragma omp parallel num_threads(ranges.count) reduction(max : vmax2) reduction(+ : sum) \
+    reduction(| : bad) if (ranges.count > 1)
+    for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                  [&](std::size_t b, std::size_t e) {
+                    bad |= kick_drift(w, ga, arrays, g.x, g.y, hk, h, dt, b, e, vmax2, sum);
+                  });
+    if (bad) throw_if_not_finite(w, true);  // the last step's number, as its kick would name it
+  } else {
+    if (w.kick_pending)
+      throw std::logic_error("drift: a kick was left to a drift that cannot do it");
 #pragma omp parallel num_threads(ranges.count) reduction(max : vmax2) reduction(+ : sum) if (ranges.count > 1)
-  for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
-                [&](std::size_t b, std::size_t e) {
-                  if (x4_)
-                    x4_(arrays, h, dt, b, e, vmax2, sum);
-                  else
-                    drift_blocks<true>(arrays, h, dt, b, e, vmax2, sum);
-                });
+    for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
+                  [&](std::size_t b, std::size_t e) {
+                    if (x4_)
+                      x4_(arrays, h, dt, b, e, vmax2, sum);
+                    else
+                      drift_blocks<true>(arrays, h, dt, b, e, vmax2, sum);
+                  });
+  }
   // The search's candidates stay valid while no block is farther than half the margin from
   // where the search saw it (a pair closes by at most both displacements). `moved` bounds that
   // distance by the fastest speed times the time, at no cost; when the bound reaches half the

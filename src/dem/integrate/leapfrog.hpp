@@ -10,6 +10,8 @@
 // that the positions stayed finite, the kick the velocities and spins, and both name the first
 // block that did not. Without an effect stage between the forces and the kick, the force stage
 // does the kick in its own pass (contact/contact_stage.hpp) and KickStage is not in the pipeline.
+// Within a run of several steps that nothing looks at between them, that kick may wait for the
+// next drift, which then does both in one pass (integrate/kick_drift.hpp): the same bits.
 #pragma once
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -26,6 +28,11 @@ struct DriftArrays;  // integrate/drift_blocks.hpp
 // A drift loop over blocks [b, e) (integrate/drift_blocks.hpp).
 using DriftRange = void (*)(const DriftArrays a, double h, double dt, std::size_t b, std::size_t e,
                             double& vmax2, double& sum);
+struct GatherArrays;  // contact/force_gather.hpp
+// The closing kick and the next drift in one pass (integrate/kick_drift.hpp).
+using KickDriftRange = bool (*)(const World& w, const GatherArrays g, const DriftArrays d,
+                                double gx, double gy, double h, double h2, double dt, std::size_t b,
+                                std::size_t e, double& vmax2, double& sum);
 struct KickArrays;  // integrate/kick_blocks.hpp
 // A kick loop over blocks [b, e); true when a value it left is not finite.
 using KickRange = bool (*)(const KickArrays a, double h, std::size_t b, std::size_t e);
@@ -73,8 +80,10 @@ inline bool probe_failed_x2(__m128d probe) {
 #endif
 
 // Throws UnstableError naming the first block with a position, velocity or spin that is not
-// finite (called once a loop has seen a sign of one); returns if there is none.
-void throw_if_not_finite(const World& w);
+// finite (called once a loop has seen a sign of one); returns if there is none. With
+// `velocities_first`, a block's velocities and spin are named before its position: the kick's
+// failure, found after the pass that kicked and then moved the blocks (integrate/kick_drift.hpp).
+void throw_if_not_finite(const World& w, bool velocities_first = false);
 
 class DriftStage final : public Stage {
  public:
@@ -87,6 +96,9 @@ class DriftStage final : public Stage {
   // The four-block loop where the processor has AVX2 (integrate/drift_blocks_x4.cpp), picked
   // when the pipeline is built; nullptr: the two-block loop.
   DriftRange x4_ = nullptr;
+  // With the last step's kick left to this drift (World::kick_pending): the one pass that does
+  // both (integrate/kick_drift.hpp), with and without gravity.
+  KickDriftRange kick_drift_[2] = {nullptr, nullptr};
 };
 
 class KickStage final : public Stage {

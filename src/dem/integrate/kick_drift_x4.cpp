@@ -1,0 +1,119 @@
+// The closing kick and the next drift in one pass (integrate/kick_drift.hpp), four blocks at a
+// time in AVX2 lanes: the four-lane gather's operations (contact/force_gather_x4.cpp), then the
+// four-lane drift's (integrate/drift_blocks_x4.cpp), lane by lane, so the same bits as the two
+// passes. A group of four with a wall contact, and the blocks left over, take the two-lane
+// gather and then the two-lane drift on those blocks alone (the same bits again: each block's
+// values depend on its own only).
+#include "integrate/kick_drift.hpp"
+#include "integrate/leapfrog_x4.hpp"
+#include "simd.hpp"
+
+namespace dem {
+
+#if defined(SAND_X4)
+namespace {
+
+SAND_AVX2 inline void put2(double* p, __m128d v, bool stream) {  // p 16-byte aligned: streaming
+  if (stream)
+    _mm_stream_pd(p, v);
+  else
+    _mm_storeu_pd(p, v);
+}
+
+template <bool kGravity>
+SAND_AVX2 bool kick_drift_range_x4(const World& w, const GatherArrays g, const DriftArrays a,
+                                   double gx, double gy, double h, double h2, double dt,
+                                   std::size_t first, std::size_t last, double& vmax2_out,
+                                   double& sum_out) {
+  bool bad = false;
+  std::size_t k = first;
+  const __m256d vgx = _mm256_set1_pd(gx), vgy = _mm256_set1_pd(gy), vh = _mm256_set1_pd(h);
+  const __m256d vh2 = _mm256_set1_pd(h2), vdt = _mm256_set1_pd(dt);
+  __m256d probe = _mm256_setzero_pd();  // the closing kick's (v - v), summed
+  __m256d vmax = _mm256_set1_pd(vmax2_out), vsum = _mm256_setzero_pd();
+  double vmax2 = vmax2_out, sum = 0.0;  // the groups that take the two-lane loops
+  while (k + 4 <= last) {
+    if (g.woff[k] != g.woff[k + 4]) {  // a wall contact among the four: the two passes, alone
+      bad |= gather_blocks<kGravity, false, true, true>(w, g, gx, gy, h, k, k + 4);
+      drift_blocks<true>(a, h2, dt, k, k + 4, vmax2, sum);
+      k += 4;
+      continue;
+    }
+    // The gather (force_gather_x4.cpp): sums[k .. k + 3] into lanes, gravity, the kick.
+    const double* s = &g.sums[k].fx;
+    const __m128d a01 = _mm_loadu_pd(s), a23 = _mm_loadu_pd(s + 2), a45 = _mm_loadu_pd(s + 4);
+    const __m128d b01 = _mm_loadu_pd(s + 6), b23 = _mm_loadu_pd(s + 8);
+    const __m128d b45 = _mm_loadu_pd(s + 10);
+    __m256d sx = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_shuffle_pd(a01, a23, 0b10)),
+                                      _mm_shuffle_pd(b01, b23, 0b10), 1);
+    __m256d sy = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_shuffle_pd(a01, a45, 0b01)),
+                                      _mm_shuffle_pd(b01, b45, 0b01), 1);
+    const __m256d st = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_shuffle_pd(a23, a45, 0b10)),
+                                            _mm_shuffle_pd(b23, b45, 0b10), 1);
+    if constexpr (kGravity) {
+      const __m256d m = _mm256_loadu_pd(g.mass + k);
+      sx = _mm256_add_pd(sx, _mm256_mul_pd(m, vgx)), sy = _mm256_add_pd(sy, _mm256_mul_pd(m, vgy));
+    }
+    const __m256d im = _mm256_loadu_pd(g.im + k), ii = _mm256_loadu_pd(g.ii + k);
+    const KickedX4 v1 = half_kick_x4(g.vx + k, g.vy + k, g.om + k, sx, sy, st, im, ii, vh);
+    probe = _mm256_add_pd(probe, finite_probe_x4(v1));
+    // The drift (drift_blocks_x4.cpp) from the kicked velocities and the same forces.
+    const __m256d ux = _mm256_add_pd(v1.vx, _mm256_mul_pd(_mm256_mul_pd(sx, im), vh2));
+    const __m256d uy = _mm256_add_pd(v1.vy, _mm256_mul_pd(_mm256_mul_pd(sy, im), vh2));
+    const __m256d wk = _mm256_add_pd(v1.om, _mm256_mul_pd(_mm256_mul_pd(st, ii), vh2));
+    _mm256_storeu_pd(a.vx + k, ux), _mm256_storeu_pd(a.vy + k, uy);
+    _mm256_storeu_pd(a.om + k, wk);
+    const __m256d xk = _mm256_add_pd(_mm256_loadu_pd(a.x + k), _mm256_mul_pd(ux, vdt));
+    const __m256d yk = _mm256_add_pd(_mm256_loadu_pd(a.y + k), _mm256_mul_pd(uy, vdt));
+    _mm256_storeu_pd(a.x + k, xk), _mm256_storeu_pd(a.y + k, yk);
+    _mm256_storeu_pd(a.an + k, _mm256_add_pd(_mm256_loadu_pd(a.an + k), _mm256_mul_pd(wk, vdt)));
+    const __m256d r = _mm256_loadu_pd(a.radius + k);
+    const __m256d p_lo = _mm256_unpacklo_pd(xk, yk), p_hi = _mm256_unpackhi_pd(xk, yk);
+    const __m256d v_lo = _mm256_unpacklo_pd(ux, uy), v_hi = _mm256_unpackhi_pd(ux, uy);
+    const __m256d s_lo = _mm256_unpacklo_pd(wk, r), s_hi = _mm256_unpackhi_pd(wk, r);
+    double* h0 = &a.hot[k].x;  // records k .. k + 3, as the drift writes them
+    put2(h0, _mm256_castpd256_pd128(p_lo), a.stream);
+    put2(h0 + 2, _mm256_castpd256_pd128(v_lo), a.stream);
+    put2(h0 + 4, _mm256_castpd256_pd128(s_lo), a.stream);
+    put2(h0 + 6, _mm256_castpd256_pd128(p_hi), a.stream);
+    put2(h0 + 8, _mm256_castpd256_pd128(v_hi), a.stream);
+    put2(h0 + 10, _mm256_castpd256_pd128(s_hi), a.stream);
+    put2(h0 + 12, _mm256_extractf128_pd(p_lo, 1), a.stream);
+    put2(h0 + 14, _mm256_extractf128_pd(v_lo, 1), a.stream);
+    put2(h0 + 16, _mm256_extractf128_pd(s_lo, 1), a.stream);
+    put2(h0 + 18, _mm256_extractf128_pd(p_hi, 1), a.stream);
+    put2(h0 + 20, _mm256_extractf128_pd(v_hi, 1), a.stream);
+    put2(h0 + 22, _mm256_extractf128_pd(s_hi, 1), a.stream);
+    const __m256d v2 = _mm256_add_pd(_mm256_mul_pd(ux, ux), _mm256_mul_pd(uy, uy));
+    vmax = _mm256_max_pd(v2, vmax);  // a NaN speed is not kept: the positions' sum catches it
+    vsum = _mm256_add_pd(vsum, _mm256_add_pd(xk, yk));
+    k += 4;
+  }
+  if (a.stream) _mm_sfence();  // the streamed lines before what follows
+  bad |= probe_failed_x4(probe);
+  alignas(32) double lanes[4];
+  _mm256_store_pd(lanes, vmax);
+  for (int l = 0; l < 4; ++l) vmax2 = lanes[l] > vmax2 ? lanes[l] : vmax2;
+  _mm256_store_pd(lanes, vsum);
+  vmax2_out = vmax2;
+  sum_out += sum + ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3]));
+  if (k < last) {  // the rest: the two passes on these blocks
+    bad |= gather_blocks<kGravity, false, true, true>(w, g, gx, gy, h, k, last);
+    drift_blocks<true>(a, h2, dt, k, last, vmax2_out, sum_out);
+  }
+  return bad;
+}
+
+}  // namespace
+
+KickDriftRange kick_drift_x4_kernel(bool gravity) {
+  if (!avx2_available()) return nullptr;
+  return gravity ? kick_drift_range_x4<true> : kick_drift_range_x4<false>;
+}
+#else
+KickDriftRange kick_drift_x4_kernel(bool) {
+  return nullptr;
+}
+#endif
+
+}  // namespace dem

@@ -1,0 +1,170 @@
+// The deferred kick (integrate/kick_drift.hpp): a run whose steps leave their closing kick to the
+// next step's drift, which gathers, kicks and moves the blocks in one pass, must give the bits of
+// the same steps taken one at a time (each closing with its own gather and kick), on 1 and 2
+// threads, across the energy checks, and stop an unstable run at the same step, block and value.
+#include <omp.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "helpers.hpp"
+#include "simd.hpp"
+#include "world.hpp"
+
+using namespace dem;
+
+namespace {
+// Discs dropped into a box with gravity and friction: the bottom row and the sides touch the
+// walls (the pass's two-lane groups), the rest only each other (its four-lane groups).
+// `rows` 60 x 160 discs is above the sizes where the per-block loops run on two threads.
+Scene box_of_discs(int rows, int cols) {
+  Scene s;
+  s.add_material(test::material(2500, 1e5, 0.5, 0.5));
+  const double pitch = 0.002;
+  test::polyline(s, {{0, 0.4}, {0, 0}, {cols * pitch + 0.002, 0}, {cols * pitch + 0.002, 0.4}});
+  std::uint64_t st = 11;
+  auto u = [&] {
+    st = st * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(st >> 11) * 0x1.0p-53;
+  };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i)
+      test::disc(s, 0.0015 + i * pitch + 0.0005 * (j % 2), 0.0012 + j * pitch * 0.87,
+                 0.00085 + 0.0003 * u(), {0.05 * (u() - 0.5), 0.05 * (u() - 0.5)});
+  return s;
+}
+
+struct Outcome {
+  std::uint64_t hash = 0, searches = 0, last_good = 0;
+  double dissipated = 0.0, kinetic = 0.0;
+  std::uint64_t deferred = 0;
+  int contacts = 0, team = 0;
+};
+Outcome outcome(const Simulation& sim) {
+  const Energy e = sim.energy();
+  return {sim.state_hash(),
+          sim.searches(),
+          sim.last_good().steps,
+          e.dissipated,
+          e.kinetic,
+          sim.world().deferred_kicks,
+          sim.contact_count(),
+          sim.world().contact_team};
+}
+void check_same(const Outcome& a, const Outcome& b) {
+  CHECK(a.hash == b.hash);
+  CHECK(a.searches == b.searches);
+  CHECK(a.last_good == b.last_good);
+  CHECK(a.dissipated == b.dissipated);  // bitwise: exact comparisons on purpose
+  CHECK(a.kinetic == b.kinetic);
+  CHECK(a.contacts == b.contacts);
+}
+}  // namespace
+
+TEST_CASE("a run that leaves its kicks to the next drift gives the bits of its steps one by one",
+          "[integration]") {
+  const bool lanes = simd_lanes() >= 4;  // the pass is four-lane only (kick_drift.hpp)
+  for (const int threads : {1, 2}) {
+    for (const int guard : {0, 7}) {  // guard 7: an energy check (and a snapshot) inside the run
+      DYNAMIC_SECTION(threads << " threads, energy check every " << guard) {
+        SimulationOptions o;
+        o.threads = threads;
+        o.guard_every = guard;
+        const Scene s = box_of_discs(20, 80);
+        Simulation one(s, o), whole(s, o), pieces(s, o);
+        for (int k = 0; k < 300; ++k) one.step();
+        whole.run(300);
+        pieces.run(120), pieces.run(1), pieces.run(179);
+        const Outcome a = outcome(one), b = outcome(whole), c = outcome(pieces);
+        check_same(a, b);
+        check_same(a, c);
+        CHECK(a.deferred == 0);  // step() never defers
+        if (lanes) {
+          // Every step of a run but its last and those that close on an energy check: steps
+          // s0 + 1 .. s0 + n - 1 of a run of n from step s0, less the multiples of `guard`.
+          auto deferred = [&](std::uint64_t s0, std::uint64_t n) {
+            std::uint64_t d = 0;
+            for (std::uint64_t m = s0 + 1; m < s0 + n; ++m) d += guard == 0 || m % guard != 0;
+            return d;
+          };
+          CHECK(b.deferred == deferred(0, 300));
+          CHECK(c.deferred == deferred(0, 120) + deferred(121, 179));
+          CHECK(b.deferred > 200);
+        }
+        CHECK(a.contacts > 1000);  // the discs are in contact: forces reach the kicks
+      }
+    }
+  }
+  omp_set_num_threads(1);
+}
+
+TEST_CASE("the deferred kick on two threads where the per-block loops really split the blocks",
+          "[integration]") {
+  SimulationOptions o2;
+  o2.threads = 2;
+  const Scene s = box_of_discs(60, 160);  // 9,600 discs
+  Simulation one(s), two(s, o2);
+  for (int k = 0; k < 120; ++k) one.step();
+  two.run(120);
+  const Outcome a = outcome(one), b = outcome(two);
+  REQUIRE(b.team == 2);
+  check_same(a, b);
+  if (simd_lanes() >= 4) CHECK(b.deferred == 119);
+  omp_set_num_threads(1);
+}
+
+namespace {
+// The disc on a floor with friction whose inverse inertia is made NaN after 50 steps: the drift
+// turns its spin into NaN, its floor contact's tangential force follows, and so does its spin at
+// the kick, which a run leaves to the next drift. What the run's stop says, and what it leaves.
+struct Stop {
+  std::uint64_t step = 0, steps_after = 0;
+  int block = -1;
+  std::string reason;
+  bool finite_after = false, pending_after = true;
+  std::uint64_t deferred = 0;
+};
+Stop stop_of(bool whole) {
+  Scene s;
+  s.add_material(test::material(2500, 1e5, 0.5, 0.5));
+  test::segment(s, {-1, 0}, {1, 0});
+  test::disc(s, 0.3, 0.01, 0.01);
+  test::disc(s, 0.0, 0.0099, 0.01);
+  Simulation sim(s);
+  sim.run(50);
+  sim.world().s.blocks.inv_inertia[1] = std::numeric_limits<double>::quiet_NaN();
+  const std::uint64_t deferred0 = sim.world().deferred_kicks;
+  Stop out;
+  try {
+    if (whole)
+      sim.run(10);
+    else
+      for (int k = 0; k < 10; ++k) sim.step();
+  } catch (const UnstableError& err) {
+    out.step = err.step, out.block = err.block, out.reason = err.reason;
+  }
+  out.steps_after = sim.steps();
+  out.finite_after = std::isfinite(sim.blocks().spin[1]) && std::isfinite(sim.blocks().vx[1]);
+  out.pending_after = sim.world().kick_pending;
+  out.deferred = sim.world().deferred_kicks - deferred0;
+  return out;
+}
+}  // namespace
+
+TEST_CASE("a kick that goes non-finite in a deferred pass stops the run as the kick would",
+          "[integration][stability]") {
+  const Stop one = stop_of(false), whole = stop_of(true);
+  CHECK(one.step == 51);  // the step whose kick it was (the drift's check sees only positions)
+  CHECK(one.block == 1);
+  CHECK(one.reason.find("is not finite") != std::string::npos);
+  CHECK(whole.step == one.step);
+  CHECK(whole.block == one.block);
+  CHECK(whole.reason == one.reason);
+  CHECK(whole.steps_after == one.steps_after);  // the last good state is back: step 0
+  CHECK(one.steps_after == 0);
+  CHECK(whole.finite_after);
+  CHECK(!whole.pending_after);
+  if (simd_lanes() >= 4) CHECK(whole.deferred == 1);  // the failing kick was the deferred one
+}
