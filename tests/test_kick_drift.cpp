@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "helpers.hpp"
 #include "simd.hpp"
@@ -72,6 +73,7 @@ TEST_CASE("a run that leaves its kicks to the next drift gives the bits of its s
         SimulationOptions o;
         o.threads = threads;
         o.guard_every = guard;
+        o.defer_kick_blocks = 0;  // 1,600 discs, in cache: deferred all the same
         const Scene s = box_of_discs(20, 80);
         Simulation one(s, o), whole(s, o), pieces(s, o);
         for (int k = 0; k < 300; ++k) one.step();
@@ -100,18 +102,77 @@ TEST_CASE("a run that leaves its kicks to the next drift gives the bits of its s
   omp_set_num_threads(1);
 }
 
+TEST_CASE(
+    "the deferred kick with moving and timed walls, a domain that removes blocks, and a "
+    "callback that reads some steps",
+    "[integration]") {
+  // The box's discs under a lid coming down, beside a wall removed on time, in a domain that
+  // cuts the pile: the discs beyond the cut go at the first step, and those that slump across it
+  // after, in steps that left their kick (the domain's stage does it first).
+  Scene s = box_of_discs(20, 80);
+  WallSpec lid;
+  lid.points = {{0.0, 0.036}, {0.2, 0.036}};
+  lid.velocity = {0.0, -0.1};
+  s.add_wall(lid);
+  WallSpec timed;
+  timed.points = {{0.0, 0.3}, {0.2, 0.3}};
+  timed.remove_at = 0.004;
+  s.add_wall(timed);
+  s.settings.domain = Box{{-1.0, -1.0}, {0.1, 1.0}};
+  SimulationOptions o;
+  o.defer_kick_blocks = 0;
+  Simulation one(s, o), whole(s, o), read(s, o);
+  std::vector<double> e_one, e_read;
+  for (int k = 0; k < 300; ++k) {
+    one.step();
+    if (one.steps() % 25 == 0) e_one.push_back(one.energy().total());
+  }
+  whole.run(300);
+  read.run(
+      300,
+      [&] {
+        if (read.steps() % 25 == 0) e_read.push_back(read.energy().total());
+        return true;
+      },
+      [](std::uint64_t step) { return step % 25 == 0; });
+  const Outcome a = outcome(one), b = outcome(whole), c = outcome(read);
+  check_same(a, b);
+  check_same(a, c);
+  CHECK(e_read == e_one);  // bitwise, at the steps the callback reads
+  CHECK(e_one.size() == 12);
+  CHECK(one.blocks().size() == whole.blocks().size());
+  CHECK(one.blocks().size() < 1600);  // the cut removed some
+  CHECK(one.blocks().size() > 800);
+  CHECK(whole.energy().removed == one.energy().removed);
+  CHECK(!whole.wall_alive(2));  // the timed wall went
+  if (simd_lanes() >= 4) {
+    CHECK(b.deferred > 250);
+    CHECK(c.deferred > 250);
+    CHECK(c.deferred < b.deferred);        // not the steps the callback reads
+    CHECK(whole.world().early_kicks > 0);  // blocks left in steps that had left their kick
+  }
+}
+
 TEST_CASE("the deferred kick on two threads where the per-block loops really split the blocks",
           "[integration]") {
   SimulationOptions o2;
   o2.threads = 2;
-  const Scene s = box_of_discs(60, 160);  // 9,600 discs
-  Simulation one(s), two(s, o2);
+  const Scene s = box_of_discs(60, 160);         // 9,600 discs
+  Simulation one(s), two(s, o2), by_default(s);  // two: 2 threads, by_default: one
   for (int k = 0; k < 120; ++k) one.step();
   two.run(120);
-  const Outcome a = outcome(one), b = outcome(two);
+  by_default.run(120);
+  const Outcome a = outcome(one), b = outcome(two), c = outcome(by_default);
   REQUIRE(b.team == 2);
   check_same(a, b);
+  check_same(a, c);
   if (simd_lanes() >= 4) CHECK(b.deferred == 119);
+  if (simd_lanes() >= 4) CHECK(c.deferred == 119);  // above kDeferKickBlocks (4,096)
+  // Below it, a run kicks in the force stage (in cache, the two passes are as fast).
+  Simulation small(box_of_discs(20, 80));
+  small.run(50);
+  CHECK(small.world().deferred_kicks == 0);
+  CHECK(small.blocks().size() < kDeferKickBlocks);
   omp_set_num_threads(1);
 }
 
@@ -132,7 +193,9 @@ Stop stop_of(bool whole) {
   test::segment(s, {-1, 0}, {1, 0});
   test::disc(s, 0.3, 0.01, 0.01);
   test::disc(s, 0.0, 0.0099, 0.01);
-  Simulation sim(s);
+  SimulationOptions o;
+  o.defer_kick_blocks = 0;
+  Simulation sim(s, o);
   sim.run(50);
   sim.world().s.blocks.inv_inertia[1] = std::numeric_limits<double>::quiet_NaN();
   const std::uint64_t deferred0 = sim.world().deferred_kicks;

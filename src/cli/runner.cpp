@@ -70,6 +70,14 @@ class Driver {
     return true;
   }
 
+  // Whether after_step, once the run has made step s, reads the state (a frame and a stats row,
+  // a checkpoint) rather than only counting: between two steps it does not read, the engine may
+  // leave a step's kick to the next drift (dem::Simulation::run).
+  bool looks_at(std::uint64_t s) const {
+    return (out_ && out_->writes_at(s)) ||
+           (o_.checkpoint_every > 0 && s % static_cast<std::uint64_t>(o_.checkpoint_every) == 0);
+  }
+
   // How many more steps of `sim` the cap allows (scripts that run themselves).
   std::uint64_t steps_left(const dem::Simulation& sim) {
     std::uint64_t left = ~0ull;
@@ -209,7 +217,8 @@ int drive(Driver& d, const std::shared_ptr<dem::Simulation>& sim, std::uint64_t 
   d.run_for(n);
   d.attach(*sim);
   try {
-    sim->run(n, [&]() { return d.after_step(*sim); });
+    sim->run(
+        n, [&]() { return d.after_step(*sim); }, [&](std::uint64_t s) { return d.looks_at(s); });
   } catch (const dem::UnstableError& e) {
     return d.unstable(e.what(), sim);
   }
@@ -280,6 +289,7 @@ int run_script(const CliOptions& o) {
   so.threads = o.threads;
   so.on_simulation = [&](dem::Simulation& sim) { d.attach(sim); };
   so.after_step = [&](dem::Simulation& sim) { return d.after_step(sim); };
+  so.looks_at = [&](std::uint64_t s) { return d.looks_at(s); };
   if (o.has_steps || o.has_time)
     so.steps_left = [&](const dem::Simulation& sim) { return d.steps_left(sim); };
   so.print = [&](const std::string& s) { d.print(s); };

@@ -313,13 +313,16 @@ void Simulation::build(State* restored) {
     stages_.push_back(std::make_unique<ProbeStage>(*probes_));
   }
   // A run's steps may leave their closing kick to the next step's drift (integrate/kick_drift.hpp)
-  // when nothing between the force stage and the next drift reads the blocks: no stage but the
-  // drift, re-ordering, the search, the contacts and the forces with the kick.
+  // when no stage reads the blocks' velocities or forces between the force stage and the next
+  // drift: the stages after the drift (walls, re-ordering, the search) see the kick done; the
+  // domain's stage does the kick first when a block leaves (finish_pending_kick). Effects and
+  // probes do not take part (an effect stage puts KickStage in the pipeline instead).
   defer_ok_ = std::all_of(stages_.begin(), stages_.end(), [](const std::unique_ptr<Stage>& st) {
     const Stage* p = st.get();
-    return dynamic_cast<const DriftStage*>(p) || dynamic_cast<const ReorderStage*>(p) ||
+    return dynamic_cast<const DriftStage*>(p) || dynamic_cast<const MovingWalls*>(p) ||
+           dynamic_cast<const TimedWalls*>(p) || dynamic_cast<const ReorderStage*>(p) ||
            dynamic_cast<const SearchStage*>(p) || dynamic_cast<const ContactStage*>(p) ||
-           dynamic_cast<const ForceStage*>(p);
+           dynamic_cast<const ForceStage*>(p) || dynamic_cast<const DomainStage*>(p);
   });
 
   if (!restored) {
@@ -396,15 +399,22 @@ void Simulation::guard() {
 }
 
 std::uint64_t Simulation::run(std::uint64_t n, const std::function<bool()>& after) {
+  return run(n, after, {});
+}
+
+std::uint64_t Simulation::run(std::uint64_t n, const std::function<bool()>& after,
+                              const std::function<bool(std::uint64_t)>& looks) {
   World& w = *w_;
   for (std::uint64_t k = 0; k < n; ++k) {
-    // A step that the run's next step follows with nothing looking in between (no `after`, no
-    // energy check at its end) leaves its kick to the next drift: the same bits in one pass over
-    // the blocks instead of two (integrate/kick_drift.hpp). The run's last step kicks itself, so
-    // a run ends with the state whole.
+    // A step that the run's next step follows with nothing looking in between (no `after` that
+    // reads the state, no energy check at its end) leaves its kick to the next drift: the same
+    // bits in one pass over the blocks instead of two (integrate/kick_drift.hpp), where the
+    // blocks are out of cache (defer_kick_blocks). The run's last step kicks itself, so a run
+    // ends with the state whole.
     const std::uint64_t next = w.s.steps + 1;
-    w.defer_kick =
-        defer_ok_ && !after && k + 1 < n && !(opt_.guard_every > 0 && next % opt_.guard_every == 0);
+    const bool looked_at = after && (!looks || looks(next));
+    w.defer_kick = defer_ok_ && w.s.blocks.size() >= opt_.defer_kick_blocks && !looked_at &&
+                   k + 1 < n && !(opt_.guard_every > 0 && next % opt_.guard_every == 0);
     try {
       step();
     } catch (...) {

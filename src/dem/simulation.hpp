@@ -39,9 +39,18 @@ struct StageProfile {
   std::uint64_t calls = 0;
 };
 
+// From this many blocks on, a run leaves a step's kick to the next drift (Simulation::run).
+// Measured (docs/performance.md, Scaling with N): an 800-disc debris flow, in a core's caches,
+// ran 2 % slower with the one pass than with the two; the 10,000-disc pile 0 to 5 % faster, the
+// 40,000-disc pile -2 to +8 %, and piles of 100,000 discs and up 4 to 12 % faster. Between 800
+// and 10,000 blocks it was not measured.
+inline constexpr std::size_t kDeferKickBlocks = 4096;
+
 struct SimulationOptions {
   int threads = 0;        // 0: leave OpenMP's default
   int guard_every = 200;  // steps between energy checks (and last-good snapshots)
+  // Runs defer a step's kick from this many blocks on (kDeferKickBlocks; 0: always; tests).
+  std::size_t defer_kick_blocks = kDeferKickBlocks;
 };
 
 class Simulation {
@@ -55,6 +64,13 @@ class Simulation {
   void step();
   // Runs n steps; `after` (if set) is called after every step and may return false to stop.
   std::uint64_t run(std::uint64_t n, const std::function<bool()>& after = {});
+  // The same, where `looks(s)` says whether `after`, called once the run has made step s, reads
+  // the state (positions, velocities, forces, energies, contacts) or only the step count, the
+  // time, dt and the block count. Between two steps that nothing reads, a step's closing kick
+  // waits for the next step's drift, which does both in one pass (the same bits; see
+  // integrate/kick_drift.hpp). Without `looks`, `after` is taken to read every step.
+  std::uint64_t run(std::uint64_t n, const std::function<bool()>& after,
+                    const std::function<bool(std::uint64_t)>& looks);
 
   double time() const;
   std::uint64_t steps() const;

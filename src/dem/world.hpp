@@ -73,6 +73,7 @@ struct World {
   bool defer_kick = false, kick_pending = false;
   double pending_h = 0.0;
   std::uint64_t deferred_kicks = 0;  // kicks done by the next drift, since the build (tests)
+  std::uint64_t early_kicks = 0;     // left kicks done by a later stage (finish_pending_kick)
   // Since the last search: the walls' travel (m, the fastest moving wall's speed times the time)
   // and a bound on the largest displacement of a block from its position then (search_x,
   // search_y; leapfrog.cpp measures it when the bound reaches half the margin).

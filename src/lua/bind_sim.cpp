@@ -75,18 +75,24 @@ int sim_run(lua_State* L) {
     if (n > left) n = left, stop = true;
   }
   std::string unstable;
+  // What the callback reads: the cancel flag, and after_step as it says (looks_at).
+  std::function<bool(std::uint64_t)> looks = [](std::uint64_t) { return false; };
+  if (c.opt.after_step) looks = c.opt.looks_at;  // unset: every step
   try {
-    sim.run(n, [&]() {
-      if (c.opt.cancel && c.opt.cancel->load(std::memory_order_relaxed)) {
-        set_fatal(c, Fatal::Cancel, cancelled.c_str());
-        return false;
-      }
-      if (c.opt.after_step && !c.opt.after_step(sim)) {
-        stop = true;
-        return false;
-      }
-      return true;
-    });
+    sim.run(
+        n,
+        [&]() {
+          if (c.opt.cancel && c.opt.cancel->load(std::memory_order_relaxed)) {
+            set_fatal(c, Fatal::Cancel, cancelled.c_str());
+            return false;
+          }
+          if (c.opt.after_step && !c.opt.after_step(sim)) {
+            stop = true;
+            return false;
+          }
+          return true;
+        },
+        looks);
   } catch (const dem::UnstableError& e) {
     unstable = e.what();
   }

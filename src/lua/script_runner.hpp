@@ -38,6 +38,10 @@ struct ScriptOptions {
   // Called after every step of every sim:run; return false to stop the script (a cap reached:
   // the run ends cleanly, ScriptResult::stopped_at_cap).
   std::function<bool(dem::Simulation&)> after_step;
+  // Whether after_step, once a run has made step s, reads the simulation's state rather than
+  // only its step count, time, dt and block count (dem::Simulation::run: the steps between may
+  // run faster). Unset: every step is read.
+  std::function<bool(std::uint64_t)> looks_at;
   // A cap on the steps scripts may run (sand-run --steps/--time): how many more steps `sim`
   // may take. A sim:run asking for more runs that many, then the script stops as above.
   std::function<std::uint64_t(const dem::Simulation&)> steps_left;

@@ -74,6 +74,11 @@ class ForceStage final : public Stage {
   std::string name_;  // "forces", "forces + gravity", with " + kick" when it kicks
 };
 
+// The gather and kick the force stage left to the next drift (World::kick_pending), done now: for
+// a stage after the forces that needs the state whole in a step that left its kick
+// (DomainStage, before it removes a block). Nothing when none is pending.
+void finish_pending_kick(World& w);
+
 inline constexpr std::size_t kChunk = 2048;  // pairs per fixed chunk (energy sums)
 
 }  // namespace dem

@@ -88,6 +88,14 @@ void ForceStage::run(World& w) {
     pick_gather<false>(w, gravity_, polygons_, x4_forces_);
 }
 
+void finish_pending_kick(World& w) {
+  if (!w.kick_pending) return;
+  w.kick_pending = false;  // a kick is left only with four lanes and no polygons (ForceStage)
+  ++w.early_kicks;
+  const bool gravity = w.scene.settings.gravity.x != 0.0 || w.scene.settings.gravity.y != 0.0;
+  pick_gather<true>(w, gravity, false, gather_blocks_x4_kernel(gravity, true));
+}
+
 void ForceStage::prime(World& w) {
   pick_gather<false>(w, gravity_, polygons_, x4_forces_);
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "contact/contact_stage.hpp"
 #include "probe/energy.hpp"
 #include "world.hpp"
 
@@ -55,8 +56,11 @@ void kill_wall(World& w, int id) {
 void DomainStage::run(World& w) {
   const Box& box = *w.scene.settings.domain;
   BlockArrays& B = w.s.blocks;
-  for (std::size_t k = B.size(); k-- > 0;)
-    if (!box.contains({B.x[k], B.y[k]})) remove_block_at(w, k);
+  for (std::size_t k = B.size(); k-- > 0;) {
+    if (box.contains({B.x[k], B.y[k]})) continue;
+    finish_pending_kick(w);  // the block leaves with its energy at the step's end
+    remove_block_at(w, k);
+  }
 }
 
 }  // namespace dem

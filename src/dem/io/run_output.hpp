@@ -19,6 +19,10 @@ class RunOutput {
   // Call after each step; writes when the step count is a multiple of `every`.
   void after_step(const Simulation& sim);
   void write_now(const Simulation& sim);  // a frame and a stats row now
+  // Whether after_step writes once the run has made step `step`.
+  bool writes_at(std::uint64_t step) const {
+    return step % static_cast<std::uint64_t>(every_) == 0;
+  }
   const std::string& dir() const { return dir_; }
   int frames() const { return frame_; }
   bool warned_overlap() const { return warned_overlap_; }
