@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -151,6 +152,38 @@ TEST_CASE(
     CHECK(c.deferred < b.deferred);        // not the steps the callback reads
     CHECK(whole.world().early_kicks > 0);  // blocks left in steps that had left their kick
   }
+}
+
+TEST_CASE("a run that its callback stops at a step it did not read ends with the state whole",
+          "[integration]") {
+  // The callback reads nothing (looks: never) and stops the run after step 137, which left its
+  // kick: the run must do that kick before it returns (the GUI's cancel, a script's cap).
+  SimulationOptions o;
+  o.defer_kick_blocks = 0;
+  const Scene s = box_of_discs(20, 80);
+  Simulation one(s, o), stopped(s, o);
+  for (int k = 0; k < 137; ++k) one.step();
+  const std::uint64_t made = stopped.run(
+      300, [&] { return stopped.steps() < 137; }, [](std::uint64_t) { return false; });
+  CHECK(made == 137);
+  CHECK(!stopped.world().kick_pending);
+  check_same(outcome(one), outcome(stopped));
+  if (simd_lanes() >= 4) {
+    CHECK(stopped.world().deferred_kicks == 136 - 136 / 200);
+    CHECK(stopped.world().early_kicks == 1);  // the last step's, done as the run stopped
+  }
+  // And a callback that throws: the same.
+  Simulation thrown(s, o);
+  CHECK_THROWS_AS(thrown.run(
+                      300,
+                      [&]() -> bool {
+                        if (thrown.steps() == 137) throw std::runtime_error("stop");
+                        return true;
+                      },
+                      [](std::uint64_t) { return false; }),
+                  std::runtime_error);
+  CHECK(!thrown.world().kick_pending);
+  check_same(outcome(one), outcome(thrown));
 }
 
 TEST_CASE("the deferred kick on two threads where the per-block loops really split the blocks",

@@ -409,20 +409,27 @@ std::uint64_t Simulation::run(std::uint64_t n, const std::function<bool()>& afte
     // A step that the run's next step follows with nothing looking in between (no `after` that
     // reads the state, no energy check at its end) leaves its kick to the next drift: the same
     // bits in one pass over the blocks instead of two (integrate/kick_drift.hpp), where the
-    // blocks are out of cache (defer_kick_blocks). The run's last step kicks itself, so a run
-    // ends with the state whole.
+    // blocks are out of cache (defer_kick_blocks). The run's last step kicks itself, and a run
+    // that `after` stops, or that an exception leaves, does the kick it left: a run always ends
+    // with the state whole.
     const std::uint64_t next = w.s.steps + 1;
     const bool looked_at = after && (!looks || looks(next));
     w.defer_kick = defer_ok_ && w.s.blocks.size() >= opt_.defer_kick_blocks && !looked_at &&
                    k + 1 < n && !(opt_.guard_every > 0 && next % opt_.guard_every == 0);
+    bool go = true;
     try {
       step();
+      w.defer_kick = false;
+      go = !after || after();
     } catch (...) {
       w.defer_kick = false;
+      finish_pending_kick(w);
       throw;
     }
-    w.defer_kick = false;
-    if (after && !after()) return k + 1;
+    if (!go) {
+      finish_pending_kick(w);
+      return k + 1;
+    }
   }
   return n;
 }
