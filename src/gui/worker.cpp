@@ -61,24 +61,29 @@ void Worker::tick() {
   tick_queued_ = false;
   if (!sim_ || budget_ == 0) return;
   const auto t0 = Clock::now();
-  do {
-    if (!stepOnce()) return;
+  // The slice's steps in one run: between the steps nothing reads (a frame goes out only at a
+  // multiple of the display interval), a step's kick may wait for the next step's drift
+  // (dem::Simulation::run); the run ends with the state whole when this stops it.
+  const std::uint64_t every = static_cast<std::uint64_t>(interval_);
+  const auto after = [&] {
     if (budget_ != kForever) --budget_;
-    if (budget_ == 0) {
-      publish(*sim_);
-      emit runningChanged(false);
-      return;
-    }
-    if (sim_->steps() % static_cast<std::uint64_t>(interval_) == 0 &&
-        Clock::now() - published_at_ >= kMinFrameGap)
-      publish(*sim_);
-  } while (Clock::now() - t0 < kSlice);
+    if (budget_ == 0) return false;
+    if (sim_->steps() % every == 0 && Clock::now() - published_at_ >= kMinFrameGap) publish(*sim_);
+    return Clock::now() - t0 < kSlice;
+  };
+  if (!runSteps(after, [every](std::uint64_t s) { return s % every == 0; })) return;
+  if (budget_ == 0) {
+    publish(*sim_);
+    emit runningChanged(false);
+    return;
+  }
   schedule();
 }
 
-bool Worker::stepOnce() {
+bool Worker::runSteps(const std::function<bool()>& after,
+                      const std::function<bool(std::uint64_t)>& looks) {
   try {
-    sim_->step();
+    sim_->run(budget_, after, looks);
     return true;
   } catch (const dem::UnstableError& e) {
     budget_ = 0;

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "frame.hpp"
@@ -63,7 +64,10 @@ class Worker : public QObject {
   void tick();
   void schedule();
   void setBudget(std::uint64_t steps);
-  bool stepOnce();  // false when the run went unstable (then paused)
+  // Runs up to budget_ steps (dem::Simulation::run with `after` and `looks`); false when the
+  // run went unstable or failed (then paused).
+  bool runSteps(const std::function<bool()>& after,
+                const std::function<bool(std::uint64_t)>& looks);
   void publish(const dem::Simulation& sim);
   // Open: a new scene (the view fits it); Reopen: the scene a script was showing, now run by
   // the GUI; Reset: the same scene back at its start.
