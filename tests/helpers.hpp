@@ -1,6 +1,7 @@
 // Small scene builders shared by the tests.
 #pragma once
 #include <cmath>
+#include <cstdint>
 
 #include "model/scene.hpp"
 #include "simulation.hpp"
@@ -41,6 +42,23 @@ inline int polyline(dem::Scene& s, std::vector<dem::Vec2> pts, bool closed = fal
   w.closed = closed;
   w.material = mat;
   return s.add_wall(w);
+}
+
+// `rows` rows of `cols` discs in a box (a floor and two sides, 0.4 m high) with a pitch of 2 mm,
+// every other row shifted; radii 0.85-1.15 mm and velocities of +-2.5 cm/s from a generator
+// seeded with `seed`, all of material 0 (which the caller adds).
+inline void disc_rows_in_box(dem::Scene& s, int rows, int cols, std::uint64_t seed) {
+  const double pitch = 0.002;
+  polyline(s, {{0, 0.4}, {0, 0}, {cols * pitch + 0.002, 0}, {cols * pitch + 0.002, 0.4}});
+  std::uint64_t st = seed;
+  auto u = [&] {
+    st = st * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(st >> 11) * 0x1.0p-53;
+  };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i)
+      disc(s, 0.0015 + i * pitch + 0.0005 * (j % 2), 0.0012 + j * pitch * 0.87,
+           0.00085 + 0.0003 * u(), {0.05 * (u() - 0.5), 0.05 * (u() - 0.5)});
 }
 
 }  // namespace test

@@ -95,18 +95,8 @@ Scene big_pile(bool effects, int rows = 115) {
   Material m = test::material(2500, 1e5, 0.5, 0.5);
   if (effects) m.rolling = 0.05, m.cohesion = 0.02, m.rolling_damping = 0.3;
   s.add_material(m);
-  const int cols = 160;  // 115 rows: 18,400 discs (+ polygons with effects)
   const double pitch = 0.002;
-  test::polyline(s, {{0, 0.4}, {0, 0}, {cols * pitch + 0.002, 0}, {cols * pitch + 0.002, 0.4}});
-  std::uint64_t st = 7;
-  auto u = [&] {
-    st = st * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(st >> 11) * 0x1.0p-53;
-  };
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < cols; ++i)
-      test::disc(s, 0.0015 + i * pitch + 0.0005 * (j % 2), 0.0012 + j * pitch * 0.87,
-                 0.00085 + 0.0003 * u(), {0.05 * (u() - 0.5), 0.05 * (u() - 0.5)});
+  test::disc_rows_in_box(s, rows, 160, 7);  // 115 rows: 18,400 discs (+ polygons with effects)
   if (effects) {
     for (int i = 0; i < 40; ++i) {  // squares dropped on top
       BlockSpec b;

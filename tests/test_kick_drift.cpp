@@ -24,17 +24,7 @@ namespace {
 Scene box_of_discs(int rows, int cols) {
   Scene s;
   s.add_material(test::material(2500, 1e5, 0.5, 0.5));
-  const double pitch = 0.002;
-  test::polyline(s, {{0, 0.4}, {0, 0}, {cols * pitch + 0.002, 0}, {cols * pitch + 0.002, 0.4}});
-  std::uint64_t st = 11;
-  auto u = [&] {
-    st = st * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(st >> 11) * 0x1.0p-53;
-  };
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < cols; ++i)
-      test::disc(s, 0.0015 + i * pitch + 0.0005 * (j % 2), 0.0012 + j * pitch * 0.87,
-                 0.00085 + 0.0003 * u(), {0.05 * (u() - 0.5), 0.05 * (u() - 0.5)});
+  test::disc_rows_in_box(s, rows, cols, 11);
   return s;
 }
 

@@ -5,21 +5,14 @@
 // and kicked velocities) and then the same four-lane drift; the blocks left over (fewer than
 // four) take the two-lane gather and the two-lane drift. The same bits again: the loops of each
 // width compute the same values, and each block's depend on its own only.
+#include "integrate/drift_x4.hpp"
 #include "integrate/kick_drift.hpp"
-#include "integrate/leapfrog_x4.hpp"
 #include "simd.hpp"
 
 namespace dem {
 
 #if defined(SAND_X4)
 namespace {
-
-SAND_AVX2 inline void put2(double* p, __m128d v, bool stream) {  // p 16-byte aligned: streaming
-  if (stream)
-    _mm_stream_pd(p, v);
-  else
-    _mm_storeu_pd(p, v);
-}
 
 template <bool kGravity>
 SAND_AVX2 bool kick_drift_range_x4(const World& w, const GatherArrays g, const DriftArrays a,
@@ -64,35 +57,10 @@ SAND_AVX2 bool kick_drift_range_x4(const World& w, const GatherArrays g, const D
       probe = _mm256_add_pd(probe, finite_probe_x4(v1));
     }
     // The drift (drift_blocks_x4.cpp) from the kicked velocities and the same forces.
-    const __m256d ux = _mm256_add_pd(v1.vx, _mm256_mul_pd(_mm256_mul_pd(sx, im), vh2));
-    const __m256d uy = _mm256_add_pd(v1.vy, _mm256_mul_pd(_mm256_mul_pd(sy, im), vh2));
-    const __m256d wk = _mm256_add_pd(v1.om, _mm256_mul_pd(_mm256_mul_pd(st, ii), vh2));
-    _mm256_storeu_pd(a.vx + k, ux), _mm256_storeu_pd(a.vy + k, uy);
-    _mm256_storeu_pd(a.om + k, wk);
-    const __m256d xk = _mm256_add_pd(_mm256_loadu_pd(a.x + k), _mm256_mul_pd(ux, vdt));
-    const __m256d yk = _mm256_add_pd(_mm256_loadu_pd(a.y + k), _mm256_mul_pd(uy, vdt));
-    _mm256_storeu_pd(a.x + k, xk), _mm256_storeu_pd(a.y + k, yk);
-    _mm256_storeu_pd(a.an + k, _mm256_add_pd(_mm256_loadu_pd(a.an + k), _mm256_mul_pd(wk, vdt)));
-    const __m256d r = _mm256_loadu_pd(a.radius + k);
-    const __m256d p_lo = _mm256_unpacklo_pd(xk, yk), p_hi = _mm256_unpackhi_pd(xk, yk);
-    const __m256d v_lo = _mm256_unpacklo_pd(ux, uy), v_hi = _mm256_unpackhi_pd(ux, uy);
-    const __m256d s_lo = _mm256_unpacklo_pd(wk, r), s_hi = _mm256_unpackhi_pd(wk, r);
-    double* h0 = &a.hot[k].x;  // records k .. k + 3, as the drift writes them
-    put2(h0, _mm256_castpd256_pd128(p_lo), a.stream);
-    put2(h0 + 2, _mm256_castpd256_pd128(v_lo), a.stream);
-    put2(h0 + 4, _mm256_castpd256_pd128(s_lo), a.stream);
-    put2(h0 + 6, _mm256_castpd256_pd128(p_hi), a.stream);
-    put2(h0 + 8, _mm256_castpd256_pd128(v_hi), a.stream);
-    put2(h0 + 10, _mm256_castpd256_pd128(s_hi), a.stream);
-    put2(h0 + 12, _mm256_extractf128_pd(p_lo, 1), a.stream);
-    put2(h0 + 14, _mm256_extractf128_pd(v_lo, 1), a.stream);
-    put2(h0 + 16, _mm256_extractf128_pd(s_lo, 1), a.stream);
-    put2(h0 + 18, _mm256_extractf128_pd(p_hi, 1), a.stream);
-    put2(h0 + 20, _mm256_extractf128_pd(v_hi, 1), a.stream);
-    put2(h0 + 22, _mm256_extractf128_pd(s_hi, 1), a.stream);
-    const __m256d v2 = _mm256_add_pd(_mm256_mul_pd(ux, ux), _mm256_mul_pd(uy, uy));
-    vmax = _mm256_max_pd(v2, vmax);  // a NaN speed is not kept: the positions' sum catches it
-    vsum = _mm256_add_pd(vsum, _mm256_add_pd(xk, yk));
+    const KickedX4 v{_mm256_add_pd(v1.vx, _mm256_mul_pd(_mm256_mul_pd(sx, im), vh2)),
+                     _mm256_add_pd(v1.vy, _mm256_mul_pd(_mm256_mul_pd(sy, im), vh2)),
+                     _mm256_add_pd(v1.om, _mm256_mul_pd(_mm256_mul_pd(st, ii), vh2))};
+    move_x4(a, k, v, vdt, vmax, vsum);
     k += 4;
   }
   if (a.stream) _mm_sfence();  // the streamed lines before what follows
