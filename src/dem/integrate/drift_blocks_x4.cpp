@@ -24,14 +24,7 @@ SAND_AVX2 void drift_range_x4(const DriftArrays a, double h, double dt, std::siz
                                     _mm256_loadu_pd(a.ii + k), vh);
     move_x4(a, k, v, vdt, vmax, vsum);
   }
-  if (a.stream) _mm_sfence();  // the streamed lines before what follows
-  alignas(32) double lanes[4];
-  _mm256_store_pd(lanes, vmax);
-  double vmax2 = lanes[0];
-  for (int l = 1; l < 4; ++l) vmax2 = lanes[l] > vmax2 ? lanes[l] : vmax2;
-  _mm256_store_pd(lanes, vsum);
-  vmax2_out = vmax2;
-  sum_out += (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+  finish_moves_x4(a, vmax, vsum, vmax2_out, sum_out);
   drift_blocks<true>(a, h, dt, k, e, vmax2_out, sum_out);  // the rest: two lanes, then one
 }
 

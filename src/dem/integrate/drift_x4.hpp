@@ -26,5 +26,19 @@ SAND_AVX2 inline void move_x4(const DriftArrays& a, std::size_t k, const KickedX
   vsum = _mm256_add_pd(vsum, _mm256_add_pd(xk, yk));
 }
 
+// After the last move_x4 of a range: the streamed records fenced, and the lanes' largest squared
+// speed and positions' sum folded into the range's (vmax2, sum).
+SAND_AVX2 inline void finish_moves_x4(const DriftArrays& a, __m256d vmax, __m256d vsum,
+                                      double& vmax2_out, double& sum_out) {
+  if (a.stream) _mm_sfence();  // the streamed lines before what follows
+  alignas(32) double lanes[4];
+  _mm256_store_pd(lanes, vmax);
+  double vmax2 = lanes[0];
+  for (int l = 1; l < 4; ++l) vmax2 = lanes[l] > vmax2 ? lanes[l] : vmax2;
+  _mm256_store_pd(lanes, vsum);
+  vmax2_out = vmax2;
+  sum_out += (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+}
+
 }  // namespace dem
 #endif

@@ -63,15 +63,8 @@ SAND_AVX2 bool kick_drift_range_x4(const World& w, const GatherArrays g, const D
     move_x4(a, k, v, vdt, vmax, vsum);
     k += 4;
   }
-  if (a.stream) _mm_sfence();  // the streamed lines before what follows
+  finish_moves_x4(a, vmax, vsum, vmax2_out, sum_out);
   bad |= probe_failed_x4(probe);
-  alignas(32) double lanes[4];
-  _mm256_store_pd(lanes, vmax);
-  double vmax2 = lanes[0];
-  for (int l = 1; l < 4; ++l) vmax2 = lanes[l] > vmax2 ? lanes[l] : vmax2;
-  _mm256_store_pd(lanes, vsum);
-  vmax2_out = vmax2;
-  sum_out += (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
   if (k < last) {  // the rest: the two passes on these blocks
     bad |= gather_blocks<kGravity, false, true, true>(w, g, gx, gy, h, k, last);
     drift_blocks<true>(a, h2, dt, k, last, vmax2_out, sum_out);
