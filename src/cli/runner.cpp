@@ -65,7 +65,7 @@ class Driver {
     sim_time_ += sim.dt();
     particle_steps_ += static_cast<double>(sim.blocks().size());
     if (out_) out_->after_step(sim);
-    if (o_.checkpoint_every > 0 && sim.steps() % o_.checkpoint_every == 0) checkpoint(sim);
+    if (checkpoints_at(sim.steps())) checkpoint(sim);
     progress_.update(fraction(), steps_, sim_time_);
     return true;
   }
@@ -73,9 +73,9 @@ class Driver {
   // Whether after_step, once the run has made step s, reads the state (a frame and a stats row,
   // a checkpoint) rather than only counting: between two steps it does not read, the engine may
   // leave a step's kick to the next drift (dem::Simulation::run).
-  bool looks_at(std::uint64_t s) const {
-    return (out_ && out_->writes_at(s)) ||
-           (o_.checkpoint_every > 0 && s % static_cast<std::uint64_t>(o_.checkpoint_every) == 0);
+  bool looks_at(std::uint64_t s) const { return (out_ && out_->writes_at(s)) || checkpoints_at(s); }
+  bool checkpoints_at(std::uint64_t s) const {
+    return o_.checkpoint_every > 0 && s % static_cast<std::uint64_t>(o_.checkpoint_every) == 0;
   }
 
   // How many more steps of `sim` the cap allows (scripts that run themselves).

@@ -68,10 +68,9 @@ struct World {
   bool need_search = true;
   // Set by Simulation::run for a step that another step of the run follows unobserved: the force
   // stage then leaves its kick (and the gather into fx, fy, torque) to the next drift, which does
-  // both in its own pass (integrate/kick_drift.hpp); kick_pending says it is left, pending_h its
-  // half step.
+  // both in its own pass (integrate/kick_drift.hpp); kick_pending says it is left (its half step
+  // is the drift's: dt is fixed at build).
   bool defer_kick = false, kick_pending = false;
-  double pending_h = 0.0;
   std::uint64_t deferred_kicks = 0;  // kicks done by the next drift, since the build (tests)
   std::uint64_t early_kicks = 0;     // left kicks done by a later stage (finish_pending_kick)
   // Since the last search: the walls' travel (m, the fastest moving wall's speed times the time)

@@ -79,7 +79,6 @@ void pick_gather(World& w, bool gravity, bool polygons, GatherRange x4) {
 void ForceStage::run(World& w) {
   if (defers_ && w.defer_kick) {  // the next drift gathers and kicks (integrate/kick_drift.hpp)
     w.kick_pending = true;
-    w.pending_h = 0.5 * w.dt;
     return;
   }
   if (kick_)

@@ -8,6 +8,30 @@
 #if defined(SAND_X4)
 namespace dem {
 
+// The pair loop's packed records k .. k + 3 (contact_lists.hpp: HotBlock, 6 doubles each) from
+// the drift's lanes, written past the caches when `stream` (h0 then 16-byte aligned; the caller
+// fences): the four-lane drift and the deferred kick's pass (through move_x4) share it, with
+// drift_blocks.hpp's put_pd. The unpacks pair lanes 0 and 2 (lo) and 1 and 3 (hi) of each 128-bit
+// half.
+SAND_AVX2 inline void put_records_x4(double* h0, __m256d xk, __m256d yk, __m256d ux, __m256d uy,
+                                     __m256d wk, __m256d r, bool stream) {
+  const __m256d p_lo = _mm256_unpacklo_pd(xk, yk), p_hi = _mm256_unpackhi_pd(xk, yk);
+  const __m256d v_lo = _mm256_unpacklo_pd(ux, uy), v_hi = _mm256_unpackhi_pd(ux, uy);
+  const __m256d s_lo = _mm256_unpacklo_pd(wk, r), s_hi = _mm256_unpackhi_pd(wk, r);
+  put_pd(h0, _mm256_castpd256_pd128(p_lo), stream);
+  put_pd(h0 + 2, _mm256_castpd256_pd128(v_lo), stream);
+  put_pd(h0 + 4, _mm256_castpd256_pd128(s_lo), stream);
+  put_pd(h0 + 6, _mm256_castpd256_pd128(p_hi), stream);
+  put_pd(h0 + 8, _mm256_castpd256_pd128(v_hi), stream);
+  put_pd(h0 + 10, _mm256_castpd256_pd128(s_hi), stream);
+  put_pd(h0 + 12, _mm256_extractf128_pd(p_lo, 1), stream);
+  put_pd(h0 + 14, _mm256_extractf128_pd(v_lo, 1), stream);
+  put_pd(h0 + 16, _mm256_extractf128_pd(s_lo, 1), stream);
+  put_pd(h0 + 18, _mm256_extractf128_pd(p_hi, 1), stream);
+  put_pd(h0 + 20, _mm256_extractf128_pd(v_hi, 1), stream);
+  put_pd(h0 + 22, _mm256_extractf128_pd(s_hi, 1), stream);
+}
+
 // Blocks k .. k + 3, their velocities after the drift's half kick in v: the velocities stored,
 // the positions and angles moved over dt (vdt), the pair loop's packed records written; vmax
 // takes the squared speeds, vsum the positions (the finiteness check).

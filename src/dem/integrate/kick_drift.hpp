@@ -16,9 +16,9 @@
 
 namespace dem {
 
-// KickDriftRange (integrate/leapfrog.hpp) runs blocks [b, e): gathered and kicked (h the closing
-// kick's half step), then the drift (the next step's half kick h2, positions over dt). vmax2 and
-// sum as the drift's; true when a value the closing kick left is not finite.
+// KickDriftRange (integrate/leapfrog.hpp) runs blocks [b, e): gathered and kicked, then the drift
+// (the next step's half kick, positions over dt); h = dt / 2 for both kicks. vmax2 and sum as the
+// drift's; true when a value the closing kick left is not finite.
 
 // The four-lane pass (integrate/kick_drift_x4.cpp, AVX2; scenes without polygons), or nullptr
 // where the processor lacks AVX2: the kick is then not deferred (ForceStage).

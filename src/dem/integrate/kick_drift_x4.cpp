@@ -16,13 +16,12 @@ namespace {
 
 template <bool kGravity>
 SAND_AVX2 bool kick_drift_range_x4(const World& w, const GatherArrays g, const DriftArrays a,
-                                   double gx, double gy, double h, double h2, double dt,
-                                   std::size_t first, std::size_t last, double& vmax2_out,
-                                   double& sum_out) {
+                                   double gx, double gy, double h, double dt, std::size_t first,
+                                   std::size_t last, double& vmax2_out, double& sum_out) {
   bool bad = false;
   std::size_t k = first;
   const __m256d vgx = _mm256_set1_pd(gx), vgy = _mm256_set1_pd(gy), vh = _mm256_set1_pd(h);
-  const __m256d vh2 = _mm256_set1_pd(h2), vdt = _mm256_set1_pd(dt);
+  const __m256d vdt = _mm256_set1_pd(dt);
   __m256d probe = _mm256_setzero_pd();  // the closing kick's (v - v), summed
   __m256d vmax = _mm256_set1_pd(vmax2_out), vsum = _mm256_setzero_pd();
   while (k + 4 <= last) {
@@ -57,9 +56,9 @@ SAND_AVX2 bool kick_drift_range_x4(const World& w, const GatherArrays g, const D
       probe = _mm256_add_pd(probe, finite_probe_x4(v1));
     }
     // The drift (drift_blocks_x4.cpp) from the kicked velocities and the same forces.
-    const KickedX4 v{_mm256_add_pd(v1.vx, _mm256_mul_pd(_mm256_mul_pd(sx, im), vh2)),
-                     _mm256_add_pd(v1.vy, _mm256_mul_pd(_mm256_mul_pd(sy, im), vh2)),
-                     _mm256_add_pd(v1.om, _mm256_mul_pd(_mm256_mul_pd(st, ii), vh2))};
+    const KickedX4 v{_mm256_add_pd(v1.vx, _mm256_mul_pd(_mm256_mul_pd(sx, im), vh)),
+                     _mm256_add_pd(v1.vy, _mm256_mul_pd(_mm256_mul_pd(sy, im), vh)),
+                     _mm256_add_pd(v1.om, _mm256_mul_pd(_mm256_mul_pd(st, ii), vh))};
     move_x4(a, k, v, vdt, vmax, vsum);
     k += 4;
   }
@@ -67,7 +66,7 @@ SAND_AVX2 bool kick_drift_range_x4(const World& w, const GatherArrays g, const D
   bad |= probe_failed_x4(probe);
   if (k < last) {  // the rest: the two passes on these blocks
     bad |= gather_blocks<kGravity, false, true, true>(w, g, gx, gy, h, k, last);
-    drift_blocks<true>(a, h2, dt, k, last, vmax2_out, sum_out);
+    drift_blocks<true>(a, h, dt, k, last, vmax2_out, sum_out);
   }
   return bad;
 }

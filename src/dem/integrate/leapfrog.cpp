@@ -3,9 +3,9 @@
 #include <omp.h>
 
 #include <cmath>
-#include <stdexcept>
 
 #include "block_ranges.hpp"
+#include "contact/contact_stage.hpp"
 #include "integrate/drift_blocks.hpp"
 #include "integrate/kick_blocks.hpp"
 #include "integrate/kick_drift.hpp"
@@ -67,18 +67,16 @@ void DriftStage::run(World& w) {
     w.kick_pending = false;
     ++w.deferred_kicks;
     const GatherArrays ga = gather_arrays(w);
-    const double hk = w.pending_h;
     int bad = 0;
 #pragma omp parallel num_threads(ranges.count) reduction(max : vmax2) reduction(+ : sum) \
     reduction(| : bad) if (ranges.count > 1)
     for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
                   [&](std::size_t b, std::size_t e) {
-                    bad |= kick_drift(w, ga, arrays, g.x, g.y, hk, h, dt, b, e, vmax2, sum);
+                    bad |= kick_drift(w, ga, arrays, g.x, g.y, h, dt, b, e, vmax2, sum);
                   });
     if (bad) throw_if_not_finite(w, true);  // the last step's number, as its kick would name it
   } else {
-    if (w.kick_pending)
-      throw std::logic_error("drift: a kick was left to a drift that cannot do it");
+    finish_pending_kick(w);  // a kick left to a drift without the pass (none is, today)
 #pragma omp parallel num_threads(ranges.count) reduction(max : vmax2) reduction(+ : sum) if (ranges.count > 1)
     for_my_ranges(ranges, omp_get_thread_num(), omp_get_num_threads(),
                   [&](std::size_t b, std::size_t e) {

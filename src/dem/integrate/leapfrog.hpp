@@ -31,7 +31,7 @@ using DriftRange = void (*)(const DriftArrays a, double h, double dt, std::size_
 struct GatherArrays;  // contact/force_gather.hpp
 // The closing kick and the next drift in one pass (integrate/kick_drift.hpp).
 using KickDriftRange = bool (*)(const World& w, const GatherArrays g, const DriftArrays d,
-                                double gx, double gy, double h, double h2, double dt, std::size_t b,
+                                double gx, double gy, double h, double dt, std::size_t b,
                                 std::size_t e, double& vmax2, double& sum);
 struct KickArrays;  // integrate/kick_blocks.hpp
 // A kick loop over blocks [b, e); true when a value it left is not finite.

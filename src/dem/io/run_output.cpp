@@ -23,7 +23,7 @@ RunOutput::~RunOutput() {
 }
 
 void RunOutput::after_step(const Simulation& sim) {
-  if (sim.steps() % static_cast<std::uint64_t>(every_) == 0) write_now(sim);
+  if (writes_at(sim.steps())) write_now(sim);
 }
 
 void RunOutput::write_now(const Simulation& sim) {
