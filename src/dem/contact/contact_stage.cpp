@@ -167,15 +167,24 @@ void ContactStage::run(World& w) {
   const std::size_t np = w.s.pairs.size(), nw = w.s.wall_contacts.size();
   w.pair_sums.resize(n);
   w.foreign.resize(cb);
-  w.pair_chunk.resize(cb + 1);
   {
-    const std::vector<std::int32_t>& pi = w.s.pairs.i;
-    for (std::size_t c = 0; c <= cb; ++c)
-      w.pair_chunk[c] = c == cb ? np
-                                : static_cast<std::size_t>(
-                                      std::lower_bound(pi.begin(), pi.end(),
-                                                       static_cast<std::int32_t>(c * kBlockChunk)) -
-                                      pi.begin());
+    // pair_chunk[c]: chunk c's first pair, the lower bound of its first block in the sorted i.
+    // The pairs change only at a search, a re-ordering or a removal; rather than track those,
+    // the last step's bounds are checked (two neighbouring entries a chunk, mostly one cache
+    // line) and searched for again only where they no longer hold: once the pairs are out of
+    // cache each binary search misses it ~12 times (docs/performance.md, Scaling with N).
+    const std::int32_t* pi = w.s.pairs.i.data();
+    const bool had = w.pair_chunk.size() == cb + 1;
+    w.pair_chunk.resize(cb + 1);
+    for (std::size_t c = 0; c < cb; ++c) {
+      const std::int32_t first = static_cast<std::int32_t>(c * kBlockChunk);
+      const std::size_t q = w.pair_chunk[c];
+      const bool holds =
+          had && q <= np && (q == np || pi[q] >= first) && (q == 0 || pi[q - 1] < first);
+      if (!holds)
+        w.pair_chunk[c] = static_cast<std::size_t>(std::lower_bound(pi, pi + np, first) - pi);
+    }
+    w.pair_chunk[cb] = np;
   }
   const std::size_t cw = (nw + kChunk - 1) / kChunk;
   // Polygon lists (empty without polygons): their chunks follow the discs', in a fixed order.
