@@ -43,8 +43,7 @@ struct StageProfile {
 // Measured (docs/performance.md, Scaling with N): an 800-disc debris flow, in a core's caches,
 // ran 2 % slower with the one pass than with the two; the 10,000-disc pile 0 to 5 % faster on one
 // thread and 8 % on two, the 40,000-disc pile -2 to +8 %, and piles of 100,000 discs and up 4 to
-// 12 % faster. Between 800
-// and 10,000 blocks it was not measured.
+// 12 % faster. Between 800 and 10,000 blocks it was not measured.
 inline constexpr std::size_t kDeferKickBlocks = 4096;
 
 struct SimulationOptions {

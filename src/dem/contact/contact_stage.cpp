@@ -171,8 +171,9 @@ void ContactStage::run(World& w) {
     // pair_chunk[c]: chunk c's first pair, the lower bound of its first block in the sorted i.
     // The pairs change only at a search, a re-ordering or a removal; rather than track those,
     // the last step's bounds are checked (two neighbouring entries a chunk, mostly one cache
-    // line) and searched for again only where they no longer hold: once the pairs are out of
-    // cache each binary search misses it ~12 times (docs/performance.md, Scaling with N).
+    // line) and searched for again only where they no longer hold: a binary search's first probes
+    // go to memory once the pairs are out of cache (0.43 against 0.13-0.28 ns a disc a step at
+    // 1e6 discs; docs/performance.md, Scaling with N).
     const std::int32_t* pi = w.s.pairs.i.data();
     const bool had = w.pair_chunk.size() == cb + 1;
     w.pair_chunk.resize(cb + 1);
