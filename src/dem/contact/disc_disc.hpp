@@ -28,21 +28,25 @@ struct KernelEnergy {
 };
 
 // Pairs ahead whose partner j is prefetched: i and the pair arrays stream in order, but j's hot
-// record and force sum lie a row of the pile further on, and once the pile is far out of cache
+// record lies a row of the pile further on, and once the pile is far out of cache
 // (1e6 discs: 500 MB) the hardware does not fetch them in time. Measured with
 // bench_scaling 100 1000000 --rounds 3, two alternating runs each: 1e6 / 1e4 ratio 0.80-0.81
 // without, 0.87-0.94 with.
 inline constexpr std::size_t kPrefetchPairs = 24;
 
-// Prefetches partner j's packed record and force sum, both of their lines: a 48-byte record
-// starts at 48 j bytes, so every other one spans two cache lines (a 24-byte sum one in four),
-// and a prefetch of its start fetches only the first. Measured in one process alternating with
-// and without the second lines (the contact stage on the tiled piles): the four-lane kernel -2
-// to -8 % from 4e4 to 1e6 discs, +0.4 and +0.7 % at 1e4 (in cache; two runs); the two-lane
-// kernel -4 to -7 % at every size (one run).
-inline void prefetch_partner(const HotBlock* hot, BlockForce* acc, std::int32_t j) {
+// Prefetches partner j's packed record, both of its lines: a 48-byte record starts at 48 j
+// bytes, so every other one spans two cache lines, and a prefetch of its start fetches only the
+// first. Measured in one process alternating with and without the second lines (of the record
+// and of j's force sum, then prefetched too; the contact stage on the tiled piles): the four-lane
+// kernel -2 to -8 % from 4e4 to 1e6 discs, +0.4 and +0.7 % at 1e4 (in cache; two runs); the
+// two-lane kernel -4 to -7 % at every size (one run). j's force sum is no longer prefetched: a
+// sum the kernel adds to lies in the pair's block chunk, whose sums were zeroed as the chunk began
+// and are in the caches, and a partner beyond the chunk goes to a list (pair_scatter.hpp). Without
+// the sum's two prefetches the four-lane kernel issues eight fewer a group of four pairs:
+// bench_scaling 100 1000000 --rounds 4, old and new builds in turn, 16 pairs of runs: 1e6 discs a
+// median 2.3 % faster (13 of 16), 1e4 1.4 % (11 of 16); the same bits.
+inline void prefetch_partner(const HotBlock* hot, std::int32_t j) {
   __builtin_prefetch(&hot[j].x), __builtin_prefetch(&hot[j].radius);
-  __builtin_prefetch(&acc[j].fx, 1), __builtin_prefetch(&acc[j].tq, 1);
 }
 
 // A disc pair's rolling spring (rolling.hpp) once its contact law has run: touching, the spring
@@ -87,7 +91,7 @@ void disc_disc_range(const BlockArrays& B, const HotBlock* hot, BlockPairs& P,
   for (std::size_t p = begin; p < end; ++p) {
     const int i = pi[p], j = pj[p];
     if (p + kPrefetchPairs < end) {  // j of a pair a little ahead (kPrefetchPairs)
-      prefetch_partner(hot, sink.acc, pj[p + kPrefetchPairs]);
+      prefetch_partner(hot, pj[p + kPrefetchPairs]);
     }
     const HotBlock &a = hot[i], &b = hot[j];
     const double dx = b.x - a.x, dy = b.y - a.y;

@@ -54,8 +54,8 @@ void disc_disc_range_x2(const HotBlock* hot, BlockPairs& P, const PairTable& tab
     const bool pair2 = p + 1 < end;
     const std::size_t q = pair2 ? p + 1 : p;
     if (p + kPrefetchPairs + 1 < end) {  // the partners of pairs a little ahead
-      prefetch_partner(hot, sink.acc, pj[p + kPrefetchPairs]);
-      prefetch_partner(hot, sink.acc, pj[p + kPrefetchPairs + 1]);
+      prefetch_partner(hot, pj[p + kPrefetchPairs]);
+      prefetch_partner(hot, pj[p + kPrefetchPairs + 1]);
     }
     const int i0 = pi[p], j0 = pj[p], i1 = pi[q], j1 = pj[q];
     // The four records into lanes: (x, y), (vx, vy), (spin, radius) of each.

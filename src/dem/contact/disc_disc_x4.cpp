@@ -59,8 +59,7 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
     std::size_t at[4];
     for (std::size_t l = 0; l < 4; ++l) at[l] = p + l < end ? p + l : p;
     if (p + kPrefetchPairs + 3 < end) {  // the partners of pairs a little ahead
-      for (std::size_t l = 0; l < 4; ++l)
-        prefetch_partner(hot, sink.acc, pj[p + kPrefetchPairs + l]);
+      for (std::size_t l = 0; l < 4; ++l) prefetch_partner(hot, pj[p + kPrefetchPairs + l]);
     }
     int bi[4], bj[4];
     for (int l = 0; l < 4; ++l) bi[l] = pi[at[l]], bj[l] = pj[at[l]];
