@@ -28,10 +28,10 @@ struct KernelEnergy {
 };
 
 // Pairs ahead whose partner j is prefetched: i and the pair arrays stream in order, but j's hot
-// record lies a row of the pile further on, and once the pile is far out of cache
-// (1e6 discs: 500 MB) the hardware does not fetch them in time. Measured with
-// bench_scaling 100 1000000 --rounds 3, two alternating runs each: 1e6 / 1e4 ratio 0.80-0.81
-// without, 0.87-0.94 with.
+// record lies a row of the pile further on, and once the pile is far out of cache (1e6 discs:
+// 500 MB) the hardware does not fetch it in time. Measured when the prefetch took j's force sum
+// as well (prefetch_partner, below), bench_scaling 100 1000000 --rounds 3, two alternating runs
+// each: 1e6 / 1e4 ratio 0.80-0.81 without, 0.87-0.94 with.
 inline constexpr std::size_t kPrefetchPairs = 24;
 
 // Prefetches partner j's packed record, both of its lines: a 48-byte record starts at 48 j
