@@ -41,10 +41,11 @@ inline constexpr std::size_t kPrefetchPairs = 24;
 // kernel -2 to -8 % from 4e4 to 1e6 discs, +0.4 and +0.7 % at 1e4 (in cache; two runs); the
 // two-lane kernel -4 to -7 % at every size (one run). j's force sum is no longer prefetched: a
 // sum the kernel adds to lies in the pair's block chunk, whose sums were zeroed as the chunk began
-// and are in the caches, and a partner beyond the chunk goes to a list (pair_scatter.hpp). Without
-// the sum's two prefetches the four-lane kernel issues eight fewer a group of four pairs:
-// bench_scaling 100 1000000 --rounds 4, old and new builds in turn, 16 pairs of runs: 1e6 discs a
-// median 2.3 % faster (13 of 16), 1e4 1.4 % (11 of 16); the same bits.
+// (so, by our reading, they are in the caches), and a partner beyond the chunk goes to a list
+// (pair_scatter.hpp). Without the sum's two prefetches the four-lane kernel issues eight
+// prefetches fewer a group of four pairs: bench_scaling 100 1000000 --rounds 4, old and new
+// builds in turn, 16 pairs of runs: 1e6 discs a median 2.3 % faster (13 of 16), 1e4 1.4 % (11 of
+// 16); the same bits.
 inline void prefetch_partner(const HotBlock* hot, std::int32_t j) {
   __builtin_prefetch(&hot[j].x), __builtin_prefetch(&hot[j].radius);
 }
