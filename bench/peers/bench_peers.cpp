@@ -1,12 +1,16 @@
 // bench_peers: SAND and LAMMPS side by side on the identical settled pile (issue #8).
 // Usage: bench_peers [N=40000] [steps=10000] [--dir DIR] [--skins S1,S2,...] [--sweep-steps K]
-//                    [--rounds R=3] [--threads T] [--no-lammps] [--unpinned]
+//                    [--rounds R=3] [--threads T] [--tiles T1,T2,...] [--no-lammps] [--unpinned]
 // Runs R rounds (LAMMPS then SAND, each the full run) and reports each round's ratio and the
 // median: this machine's speed drifts over minutes, so only runs made next to each other compare.
 // Both codes of a round run on the same core (bench/pin.hpp: a virtual machine's cores can differ
 // by 40 % in speed, and two unpinned runs may land on different ones), round r on the r-th
 // allowed core in turn, and the medians are given per core as well; --unpinned leaves the
 // placement to the system (as before 2026-12-20). With --threads T > 1 SAND runs unpinned.
+// --tiles 1,100 runs bench_scaling's piles instead of N discs (N is then unused; T copies of the
+// settled 10,000-disc tile side by side: 1e4 and 1e6 discs), every pile in every round, and prints
+// each code's rate over its own rate on the first pile in the same round: how LAMMPS scales on the
+// machine beside how SAND does (docs/performance.md, Scaling with N).
 // Writes the pile as a LAMMPS data file and input script (same positions, radii, masses,
 // stiffnesses, damping, friction, dt, gravity and box walls; `dimension 2`, `fix nve/sphere
 // disc`, `fix enforce2d`, `pair_style gran/hooke/history`), runs `lmp` if it is on the PATH
@@ -37,6 +41,7 @@
 #include "../args.hpp"
 #include "../pile.hpp"
 #include "../pin.hpp"
+#include "../tiles.hpp"
 #include "contact/restitution.hpp"
 #include "world.hpp"
 
@@ -175,96 +180,174 @@ std::vector<double> parse_list(const char* s) {
   return v;
 }
 
+// One pile of the run: its scene, the LAMMPS input beside it, the skin LAMMPS ran fastest at, and
+// each round's rates (particle-steps per second; 0 where LAMMPS did not run).
+struct PileRun {
+  int n = 0;
+  dem::Scene scene;
+  std::string dir;
+  double best_skin = 0.0;
+  std::vector<double> lmp, sand;
+};
+
+void print_spread(const char* what, const std::vector<double>& v, const char* fmt) {
+  if (v.empty()) return;
+  char line[160];
+  std::snprintf(line, sizeof line, fmt, bench::median(v), *std::min_element(v.begin(), v.end()),
+                *std::max_element(v.begin(), v.end()));
+  std::printf("%s, median of %zu rounds: %s\n", what, v.size(), line);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int n = 40000, steps = 10000, sweep_steps = 1000, threads = 1, rounds = 3;
   std::string dir = "peers-run";
-  std::vector<double> skins = {0.8e-4, 1.6e-4, 3.2e-4, 6.4e-4};
+  std::vector<double> skins = {0.8e-4, 1.6e-4, 3.2e-4, 6.4e-4}, tiles;
   bool lammps = true, pinned = true;
   if (!bench::Args("bench_peers [N] [steps] [--dir D] [--skins a,b] [--sweep-steps K] "
-                   "[--threads T] [--rounds R] [--no-lammps] [--unpinned]")
+                   "[--threads T] [--rounds R] [--tiles T1,T2,...] [--no-lammps] [--unpinned]")
            .positional(n)
            .positional(steps)
            .option("--dir", dir)
            .option("--skins", [&](const char* v) { skins = parse_list(v); })
            .option("--sweep-steps", sweep_steps)
            .option("--threads", threads)
+           .option("--tiles", [&](const char* v) { tiles = parse_list(v); })
            .flag("--no-lammps", lammps, false)
            .flag("--unpinned", pinned, false)
            .option("--rounds", rounds)
            .parse(argc, argv))
     return 2;
   rounds = std::max(1, rounds);
+  for (double t : tiles)
+    if (!(t >= 1.0) || t > 10000.0 || t != static_cast<int>(t)) {
+      std::fprintf(stderr, "bench_peers: --tiles wants whole numbers from 1 to 10,000\n");
+      return 2;
+    }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  const dem::Scene scene = bench::settled_pile(n);
-  const Params p = params_of(scene);
-  std::filesystem::create_directories(dir);
-  write_lammps(scene, p, dir);
-  std::printf("pile: %d discs, dt %.4g s, kn %.3g N/m, %d steps; LAMMPS input in %s/in.pile\n", n,
-              p.dt, p.kn, steps, dir.c_str());
+  // The piles: the settled pile of N discs, or with --tiles bench_scaling's piles (T copies of
+  // the settled 10,000-disc tile side by side, mirrored in turn and settled; the same caches).
+  std::vector<PileRun> piles;
+  if (tiles.empty()) {
+    PileRun p;
+    p.n = n, p.scene = bench::settled_pile(n), p.dir = dir;
+    piles.push_back(std::move(p));
+  } else {
+    const dem::Scene tile = bench::settled_pile(10000);
+    for (double t : tiles) {
+      const int k = static_cast<int>(t);
+      PileRun p;
+      p.scene = bench::settle_tiled(bench::tiled_pile(tile, k, false), k, false, 20000,
+                                    omp_get_num_procs());
+      p.n = static_cast<int>(p.scene.blocks.size());
+      p.dir = dir + "/tiles-" + std::to_string(k);
+      piles.push_back(std::move(p));
+    }
+  }
+  const bool have_lmp = lammps && std::system("command -v lmp > /dev/null 2>&1") == 0;
+  if (lammps && !have_lmp)
+    std::printf("  lmp is not installed (Debian package `lammps`): SAND only\n");
   // The cores a round runs on (a child process inherits the calling thread's cores).
   const std::vector<int> all = bench::allowed_cpus();
   pinned = pinned && all.size() > 1 && bench::pin_calling_thread({all[0]});
-  if (pinned)
-    std::printf(
-        "  both codes of a round pinned to one core, the cores in turn (%s); skin sweep "
-        "on core %d\n",
-        bench::cpu_list(all).c_str(), all[0]);
-  double best_skin = 0.0;
-  if (lammps && std::system("command -v lmp > /dev/null 2>&1") == 0) {
+  for (PileRun& pile : piles) {
+    const Params p = params_of(pile.scene);
+    std::filesystem::create_directories(pile.dir);
+    write_lammps(pile.scene, p, pile.dir);
+    std::printf("pile: %d discs, dt %.4g s, kn %.3g N/m, %d steps; LAMMPS input in %s/in.pile\n",
+                pile.n, p.dt, p.kn, steps, pile.dir.c_str());
+    if (pinned && &pile == &piles.front())
+      std::printf(
+          "  both codes of a round pinned to one core, the cores in turn (%s); skin sweep "
+          "on core %d\n",
+          bench::cpu_list(all).c_str(), all[0]);
+    if (!have_lmp) continue;
     double best = 1e300;
     for (double skin : skins) {
-      const Result r = run_lammps(dir, skin, sweep_steps);
+      const Result r = run_lammps(pile.dir, skin, sweep_steps);
       if (!r.ok) continue;
       std::printf("  LAMMPS skin %.3g m: %.2f M particle-steps/s (%d steps)\n", skin,
-                  n * 1.0 * sweep_steps / r.seconds / 1e6, sweep_steps);
-      if (r.seconds < best) best = r.seconds, best_skin = skin;
+                  pile.n * 1.0 * sweep_steps / r.seconds / 1e6, sweep_steps);
+      if (r.seconds < best) best = r.seconds, pile.best_skin = skin;
     }
-  } else if (lammps) {
-    std::printf("  lmp is not installed (Debian package `lammps`): SAND only\n");
   }
-  std::vector<double> ratios;
-  char name[64];
-  std::snprintf(name, sizeof name, "LAMMPS (skin %.3g m)", best_skin);
   const std::string sand_name =
       "SAND (" + std::to_string(threads) + (threads > 1 ? " threads)" : " thread)");
   std::printf("%-6s %-24s %10s %14s %16s %10s\n", "round", "code", "seconds", "M p-steps/s",
               "KE (J)", "contacts");
+  std::vector<double> ratios;  // SAND / LAMMPS, every pile's rounds (one pile: as before)
   std::vector<std::vector<double>> core_ratios(all.size());
   for (int round = 1; round <= rounds; ++round) {
     const int core = all[static_cast<std::size_t>(round - 1) % all.size()];
-    if (pinned) {
-      bench::pin_calling_thread({core});
-      std::printf("%-6d core %d\n", round, core);
-    }
-    Result lmp;
-    if (best_skin > 0.0) lmp = run_lammps(dir, best_skin, steps);
-    if (pinned && threads > 1) bench::pin_calling_thread(all);  // the team free on every core
-    const Result sand = run_sand(scene, steps, threads);
-    const double sand_rate = n * 1.0 * steps / sand.seconds;
-    if (lmp.ok)
-      std::printf("%-6d %-24s %10.3f %14.2f %16.6e %10ld\n", round, name, lmp.seconds,
-                  n * 1.0 * steps / lmp.seconds / 1e6, lmp.kinetic, lmp.contacts);
-    std::printf("%-6d %-24s %10.3f %14.2f %16.6e %10ld\n", round, sand_name.c_str(), sand.seconds,
-                sand_rate / 1e6, sand.kinetic, sand.contacts);
-    if (lmp.ok) {
-      ratios.push_back(sand_rate / (n * 1.0 * steps / lmp.seconds));
-      core_ratios[static_cast<std::size_t>(round - 1) % all.size()].push_back(ratios.back());
-      std::printf("%-6d ratio SAND / LAMMPS: %.2f\n", round, ratios.back());
+    for (PileRun& pile : piles) {
+      if (pinned) {
+        bench::pin_calling_thread({core});
+        if (piles.size() > 1)
+          std::printf("%-6d core %d, %d discs\n", round, core, pile.n);
+        else
+          std::printf("%-6d core %d\n", round, core);
+      } else if (piles.size() > 1) {
+        std::printf("%-6d %d discs\n", round, pile.n);
+      }
+      Result lmp;
+      if (pile.best_skin > 0.0) lmp = run_lammps(pile.dir, pile.best_skin, steps);
+      if (pinned && threads > 1) bench::pin_calling_thread(all);  // the team free on every core
+      const Result sand = run_sand(pile.scene, steps, threads);
+      const double sand_rate = pile.n * 1.0 * steps / sand.seconds;
+      const double lmp_rate = lmp.ok ? pile.n * 1.0 * steps / lmp.seconds : 0.0;
+      char name[64];
+      std::snprintf(name, sizeof name, "LAMMPS (skin %.3g m)", pile.best_skin);
+      if (lmp.ok)
+        std::printf("%-6d %-24s %10.3f %14.2f %16.6e %10ld\n", round, name, lmp.seconds,
+                    lmp_rate / 1e6, lmp.kinetic, lmp.contacts);
+      std::printf("%-6d %-24s %10.3f %14.2f %16.6e %10ld\n", round, sand_name.c_str(), sand.seconds,
+                  sand_rate / 1e6, sand.kinetic, sand.contacts);
+      pile.lmp.push_back(lmp_rate), pile.sand.push_back(sand_rate);
+      if (lmp.ok) {
+        ratios.push_back(sand_rate / lmp_rate);
+        core_ratios[static_cast<std::size_t>(round - 1) % all.size()].push_back(ratios.back());
+        std::printf("%-6d ratio SAND / LAMMPS: %.2f\n", round, ratios.back());
+      }
     }
   }
-  if (!ratios.empty())
-    std::printf("ratio SAND / LAMMPS, median of %zu rounds: %.2f (min %.2f, max %.2f)\n",
-                ratios.size(), bench::median(ratios),
-                *std::min_element(ratios.begin(), ratios.end()),
-                *std::max_element(ratios.begin(), ratios.end()));
-  if (pinned && !ratios.empty())
-    for (std::size_t c = 0; c < all.size(); ++c)
-      if (!core_ratios[c].empty())
-        std::printf("  on core %d: median of %zu rounds %.2f (min %.2f, max %.2f)\n", all[c],
-                    core_ratios[c].size(), bench::median(core_ratios[c]),
-                    *std::min_element(core_ratios[c].begin(), core_ratios[c].end()),
-                    *std::max_element(core_ratios[c].begin(), core_ratios[c].end()));
+  if (piles.size() == 1) {
+    if (!ratios.empty())
+      std::printf("ratio SAND / LAMMPS, median of %zu rounds: %.2f (min %.2f, max %.2f)\n",
+                  ratios.size(), bench::median(ratios),
+                  *std::min_element(ratios.begin(), ratios.end()),
+                  *std::max_element(ratios.begin(), ratios.end()));
+    if (pinned && !ratios.empty())
+      for (std::size_t c = 0; c < all.size(); ++c)
+        if (!core_ratios[c].empty())
+          std::printf("  on core %d: median of %zu rounds %.2f (min %.2f, max %.2f)\n", all[c],
+                      core_ratios[c].size(), bench::median(core_ratios[c]),
+                      *std::min_element(core_ratios[c].begin(), core_ratios[c].end()),
+                      *std::max_element(core_ratios[c].begin(), core_ratios[c].end()));
+    return 0;
+  }
+  // Several piles: each pile's SAND / LAMMPS, and each code's scaling, each round's rate over
+  // the same round's rate of the first pile (timed minutes apart, rates would not compare).
+  const PileRun& first = piles.front();
+  for (const PileRun& pile : piles) {
+    std::vector<double> vs, lmp_scale, sand_scale, lmp_m, sand_m;
+    for (std::size_t r = 0; r < pile.sand.size(); ++r) {
+      if (pile.lmp[r] > 0.0) lmp_m.push_back(pile.lmp[r] / 1e6);
+      sand_m.push_back(pile.sand[r] / 1e6);
+      if (pile.lmp[r] > 0.0) vs.push_back(pile.sand[r] / pile.lmp[r]);
+      if (pile.lmp[r] > 0.0 && first.lmp[r] > 0.0) lmp_scale.push_back(pile.lmp[r] / first.lmp[r]);
+      sand_scale.push_back(pile.sand[r] / first.sand[r]);
+    }
+    std::printf("%d discs:\n", pile.n);
+    print_spread("  LAMMPS, M particle-steps/s", lmp_m, "%.2f (min %.2f, max %.2f)");
+    print_spread("  SAND, M particle-steps/s", sand_m, "%.2f (min %.2f, max %.2f)");
+    print_spread("  SAND / LAMMPS", vs, "%.2f (min %.2f, max %.2f)");
+    if (&pile == &first) continue;
+    char what[96];
+    std::snprintf(what, sizeof what, "  LAMMPS's rate over its %d-disc rate", first.n);
+    print_spread(what, lmp_scale, "%.3f (min %.3f, max %.3f)");
+    std::snprintf(what, sizeof what, "  SAND's rate over its %d-disc rate", first.n);
+    print_spread(what, sand_scale, "%.3f (min %.3f, max %.3f)");
+  }
   return 0;
 }
