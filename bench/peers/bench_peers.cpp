@@ -190,12 +190,12 @@ struct PileRun {
   std::vector<double> lmp, sand;
 };
 
-void print_spread(const char* what, const std::vector<double>& v, const char* fmt) {
+// "WHAT, median of K rounds: M (min A, max B)", with `digits` decimals; nothing for no rounds.
+void print_spread(const std::string& what, const std::vector<double>& v, int digits) {
   if (v.empty()) return;
-  char line[160];
-  std::snprintf(line, sizeof line, fmt, bench::median(v), *std::min_element(v.begin(), v.end()),
-                *std::max_element(v.begin(), v.end()));
-  std::printf("%s, median of %zu rounds: %s\n", what, v.size(), line);
+  std::printf("%s, median of %zu rounds: %.*f (min %.*f, max %.*f)\n", what.c_str(), v.size(),
+              digits, bench::median(v), digits, *std::min_element(v.begin(), v.end()), digits,
+              *std::max_element(v.begin(), v.end()));
 }
 
 }  // namespace
@@ -276,8 +276,6 @@ int main(int argc, char** argv) {
       "SAND (" + std::to_string(threads) + (threads > 1 ? " threads)" : " thread)");
   std::printf("%-6s %-24s %10s %14s %16s %10s\n", "round", "code", "seconds", "M p-steps/s",
               "KE (J)", "contacts");
-  std::vector<double> ratios;  // SAND / LAMMPS, every pile's rounds (one pile: as before)
-  std::vector<std::vector<double>> core_ratios(all.size());
   for (int round = 1; round <= rounds; ++round) {
     const int core = all[static_cast<std::size_t>(round - 1) % all.size()];
     for (PileRun& pile : piles) {
@@ -304,50 +302,41 @@ int main(int argc, char** argv) {
       std::printf("%-6d %-24s %10.3f %14.2f %16.6e %10ld\n", round, sand_name.c_str(), sand.seconds,
                   sand_rate / 1e6, sand.kinetic, sand.contacts);
       pile.lmp.push_back(lmp_rate), pile.sand.push_back(sand_rate);
-      if (lmp.ok) {
-        ratios.push_back(sand_rate / lmp_rate);
-        core_ratios[static_cast<std::size_t>(round - 1) % all.size()].push_back(ratios.back());
-        std::printf("%-6d ratio SAND / LAMMPS: %.2f\n", round, ratios.back());
-      }
+      if (lmp.ok) std::printf("%-6d ratio SAND / LAMMPS: %.2f\n", round, sand_rate / lmp_rate);
     }
   }
-  if (piles.size() == 1) {
-    if (!ratios.empty())
-      std::printf("ratio SAND / LAMMPS, median of %zu rounds: %.2f (min %.2f, max %.2f)\n",
-                  ratios.size(), bench::median(ratios),
-                  *std::min_element(ratios.begin(), ratios.end()),
-                  *std::max_element(ratios.begin(), ratios.end()));
-    if (pinned && !ratios.empty())
-      for (std::size_t c = 0; c < all.size(); ++c)
-        if (!core_ratios[c].empty())
-          std::printf("  on core %d: median of %zu rounds %.2f (min %.2f, max %.2f)\n", all[c],
-                      core_ratios[c].size(), bench::median(core_ratios[c]),
-                      *std::min_element(core_ratios[c].begin(), core_ratios[c].end()),
-                      *std::max_element(core_ratios[c].begin(), core_ratios[c].end()));
-    return 0;
-  }
-  // Several piles: each pile's SAND / LAMMPS, and each code's scaling, each round's rate over
-  // the same round's rate of the first pile (timed minutes apart, rates would not compare).
+  // Each pile's rates and SAND / LAMMPS over the rounds (one pile: per core too, round r ran on
+  // core r mod the cores), and with several piles each code's scaling: each round's rate over the
+  // same round's rate of the first pile (timed minutes apart, rates would not compare).
   const PileRun& first = piles.front();
+  const bool several = piles.size() > 1;
   for (const PileRun& pile : piles) {
     std::vector<double> vs, lmp_scale, sand_scale, lmp_m, sand_m;
+    std::vector<std::vector<double>> core_vs(all.size());
     for (std::size_t r = 0; r < pile.sand.size(); ++r) {
-      if (pile.lmp[r] > 0.0) lmp_m.push_back(pile.lmp[r] / 1e6);
       sand_m.push_back(pile.sand[r] / 1e6);
-      if (pile.lmp[r] > 0.0) vs.push_back(pile.sand[r] / pile.lmp[r]);
-      if (pile.lmp[r] > 0.0 && first.lmp[r] > 0.0) lmp_scale.push_back(pile.lmp[r] / first.lmp[r]);
       sand_scale.push_back(pile.sand[r] / first.sand[r]);
+      if (pile.lmp[r] <= 0.0) continue;  // LAMMPS did not run
+      lmp_m.push_back(pile.lmp[r] / 1e6);
+      vs.push_back(pile.sand[r] / pile.lmp[r]);
+      core_vs[r % all.size()].push_back(vs.back());
+      if (first.lmp[r] > 0.0) lmp_scale.push_back(pile.lmp[r] / first.lmp[r]);
+    }
+    if (!several) {
+      print_spread("ratio SAND / LAMMPS", vs, 2);
+      if (pinned)
+        for (std::size_t c = 0; c < all.size(); ++c)
+          print_spread("  on core " + std::to_string(all[c]), core_vs[c], 2);
+      break;
     }
     std::printf("%d discs:\n", pile.n);
-    print_spread("  LAMMPS, M particle-steps/s", lmp_m, "%.2f (min %.2f, max %.2f)");
-    print_spread("  SAND, M particle-steps/s", sand_m, "%.2f (min %.2f, max %.2f)");
-    print_spread("  SAND / LAMMPS", vs, "%.2f (min %.2f, max %.2f)");
+    print_spread("  LAMMPS, M particle-steps/s", lmp_m, 2);
+    print_spread("  SAND, M particle-steps/s", sand_m, 2);
+    print_spread("  SAND / LAMMPS", vs, 2);
     if (&pile == &first) continue;
-    char what[96];
-    std::snprintf(what, sizeof what, "  LAMMPS's rate over its %d-disc rate", first.n);
-    print_spread(what, lmp_scale, "%.3f (min %.3f, max %.3f)");
-    std::snprintf(what, sizeof what, "  SAND's rate over its %d-disc rate", first.n);
-    print_spread(what, sand_scale, "%.3f (min %.3f, max %.3f)");
+    const std::string over = "'s rate over its " + std::to_string(first.n) + "-disc rate";
+    print_spread("  LAMMPS" + over, lmp_scale, 3);
+    print_spread("  SAND" + over, sand_scale, 3);
   }
   return 0;
 }
