@@ -257,11 +257,21 @@ int main(int argc, char** argv) {
     write_lammps(pile.scene, p, pile.dir);
     std::printf("pile: %d discs, dt %.4g s, kn %.3g N/m, %d steps; LAMMPS input in %s/in.pile\n",
                 pile.n, p.dt, p.kn, steps, pile.dir.c_str());
-    if (pinned && &pile == &piles.front())
-      std::printf(
-          "  both codes of a round pinned to one core, the cores in turn (%s); skin sweep "
-          "on core %d\n",
-          bench::cpu_list(all).c_str(), all[0]);
+    if (pinned && &pile == &piles.front()) {
+      if (threads == 1)
+        std::printf(
+            "  both codes of a round pinned to one core, the cores in turn (%s); skin sweep "
+            "on core %d\n",
+            bench::cpu_list(all).c_str(), all[0]);
+      else if (have_lmp)
+        std::printf(
+            "  LAMMPS pinned to one core, the cores in turn (%s), SAND's %d threads free on "
+            "every core; skin sweep on core %d\n",
+            bench::cpu_list(all).c_str(), threads, all[0]);
+      else
+        std::printf("  SAND's %d threads free on every core (%s)\n", threads,
+                    bench::cpu_list(all).c_str());
+    }
     if (!have_lmp) continue;
     double best = 1e300;
     for (double skin : skins) {
@@ -279,7 +289,8 @@ int main(int argc, char** argv) {
   for (int round = 1; round <= rounds; ++round) {
     const int core = all[static_cast<std::size_t>(round - 1) % all.size()];
     for (PileRun& pile : piles) {
-      if (pinned) {
+      // A round's core is named where a code ran on it alone: not for SAND's team by itself.
+      if (pinned && (have_lmp || threads == 1)) {
         bench::pin_calling_thread({core});
         if (piles.size() > 1)
           std::printf("%-6d core %d, %d discs\n", round, core, pile.n);
