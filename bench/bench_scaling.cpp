@@ -63,7 +63,7 @@ struct Pile {
 
 int main(int argc, char** argv) {
   int steps = 100, max_n = 1000000, threads = 1, reorder = 0, min_n = 0, rounds = 3, warmup = 100,
-      settle_steps = 20000;
+      settle_steps = bench::kTiledSettleSteps;
   bool shuffle = false, translate = false, pinned = true;
   std::string csv, png;
   if (!bench::Args("bench_scaling [steps] [max_n] [threads] [--rounds R] [--csv F] [--png F] "

@@ -36,6 +36,10 @@ inline dem::Scene tiled_pile(const dem::Scene& tile, int tiles, bool translate) 
   return s;
 }
 
+// The most damped steps a tiled pile is settled for (bench_scaling --settle changes it; the
+// cache's name holds it, so the benchmarks that keep it share the caches).
+inline constexpr int kTiledSettleSteps = 20000;
+
 // The seams are not at rest: the discs by a seam slump, at 0.1-0.2 m/s, and used up the search
 // margin 3.4 times as often as the settled tile (2.4 times with mirrored tiles: a mirrored seam
 // has no wall to lean on, and by our reading its contacts carry no friction, by symmetry). So a

@@ -238,8 +238,8 @@ int main(int argc, char** argv) {
     for (double t : tiles) {
       const int k = static_cast<int>(t);
       PileRun p;
-      p.scene = bench::settle_tiled(bench::tiled_pile(tile, k, false), k, false, 20000,
-                                    omp_get_num_procs());
+      p.scene = bench::settle_tiled(bench::tiled_pile(tile, k, false), k, false,
+                                    bench::kTiledSettleSteps, omp_get_num_procs());
       p.n = static_cast<int>(p.scene.blocks.size());
       p.dir = dir + "/tiles-" + std::to_string(k);
       piles.push_back(std::move(p));
@@ -251,6 +251,9 @@ int main(int argc, char** argv) {
   // The cores a round runs on (a child process inherits the calling thread's cores).
   const std::vector<int> all = bench::allowed_cpus();
   pinned = pinned && all.size() > 1 && bench::pin_calling_thread({all[0]});
+  // A round runs on one named core where a code runs on it alone: LAMMPS, or SAND on one thread
+  // (SAND's team runs free on every core).
+  const bool core_runs = pinned && (have_lmp || threads == 1);
   for (PileRun& pile : piles) {
     const Params p = params_of(pile.scene);
     std::filesystem::create_directories(pile.dir);
@@ -289,8 +292,7 @@ int main(int argc, char** argv) {
   for (int round = 1; round <= rounds; ++round) {
     const int core = all[static_cast<std::size_t>(round - 1) % all.size()];
     for (PileRun& pile : piles) {
-      // A round's core is named where a code ran on it alone: not for SAND's team by itself.
-      if (pinned && (have_lmp || threads == 1)) {
+      if (core_runs) {
         bench::pin_calling_thread({core});
         if (piles.size() > 1)
           std::printf("%-6d core %d, %d discs\n", round, core, pile.n);
