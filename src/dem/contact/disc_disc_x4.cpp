@@ -3,10 +3,11 @@
 // the first four are taken record by record, then transposed into lanes. The per-lane results
 // go out in pair order (history, forces into the sums, the energy), as the scalar kernel writes
 // them; lanes in the window of first touch or release take the scalar law, lanes far apart
-// write nothing. Discs of several materials: each lane's parameters from the table, after the
-// lanes far apart are known (they need none), the rest the same. Rolling resistance: each lane's
-// rolling spring in the per-lane tail, in pair order, with the lane's values
-// (disc_disc.hpp: rolling_step, which the scalar kernel calls too). Cohesion: the lanes of a bond
+// change nothing (a full group writes their history back as it read it, without a branch).
+// Discs of several materials: each lane's parameters from the table, after the lanes far apart
+// are known (they need none), the rest the same. Rolling resistance: each lane's rolling spring
+// in the per-lane tail, in pair order, with the lane's values (disc_disc.hpp: rolling_step,
+// which the scalar kernel calls too). Cohesion: the lanes of a bond
 // take cohesion.hpp's law and energy in the lanes too, blended in by lane. Only the AVX2
 // instructions that round as their SSE2 and scalar forms do (add, sub, mul, div, sqrt, min, max,
 // compares, blends; no fused multiply-add).
@@ -92,10 +93,26 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
     const int far_mask = _mm256_movemask_pd(
         _mm256_and_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rsum, rsum), _CMP_GE_OQ),
                       _mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_GE_OQ)));
-    int far = 0;  // bit l: lane l writes nothing
-    for (int l = 0; l < 4; ++l)
-      if ((p + static_cast<std::size_t>(l) >= end) || (((far_mask >> l) & 1) && !pact[at[l]]))
-        far |= 1 << l;
+    // Bit l: lane l writes nothing (far apart and not touching at the last step, or past the
+    // end). A full group reads its four flags at once, and writes its history below with blends,
+    // without a branch on which lanes are far: that follows the pile's geometry pair by pair (in
+    // the benchmark piles a lane in six is far, and half the groups have one). Such branches cost
+    // more in large piles: by our reading a pile of 1e4 discs lets the branch predictor learn
+    // their pattern from step to step and a larger one does not (docs/performance.md, Scaling
+    // with N: the kernel took 7.6-8.6 ns a pair at 1e4 discs and 9.2-10.7 from 4e4 to 1e6, with or
+    // without its chunk's data brought into the L2 first). The same bits; bench_scaling 100
+    // 1000000 --rounds 4, old and new in turn, three pairs: 1e4 41.69 / 41.23 / 40.67 -> 43.72 /
+    // 36.79 / 43.00 M, 1e6 32.33 / 32.19 / 31.12 -> 35.88 / 31.83 / 34.60 M.
+    int far = 0;
+    if (full) {
+      const int active = (pact[p] != 0) | (pact[p + 1] != 0) << 1 | (pact[p + 2] != 0) << 2 |
+                         (pact[p + 3] != 0) << 3;
+      far = far_mask & ~active;
+    } else {
+      for (int l = 0; l < 4; ++l)
+        if ((p + static_cast<std::size_t>(l) >= end) || (((far_mask >> l) & 1) && !pact[at[l]]))
+          far |= 1 << l;
+    }
     if (far == 0xF) continue;
     if constexpr (!kOne) {
       for (int l = 0; l < 4; ++l) lane_pp[l] = &table(mat[bi[l]], mat[bj[l]]);
@@ -236,9 +253,12 @@ SAND_AVX2 void disc_disc_range_x4(const HotBlock* hot, const BlockArrays& B, Blo
       _mm256_store_pd(l_ra, ra), _mm256_store_pd(l_rb, rb), _mm256_store_pd(l_rs, rsum);
       _mm256_store_pd(l_wr, _mm256_sub_pd(sa, sb)), _mm256_store_pd(l_fnr, fn);
     }
-    if (far == 0) {  // the common case: all four lanes' history at once
-      _mm256_storeu_pd(pft + p, ft), _mm256_storeu_pd(pfn + p, fn);
-      for (int l = 0; l < 4; ++l) pact[p + static_cast<std::size_t>(l)] = (touch >> l) & 1;
+    if (full) {  // all four lanes' history at once, a far lane's written back as it was read
+      const __m256d kept = lane_mask(far);
+      _mm256_storeu_pd(pft + p, blend4(kept, ft_old, ft));
+      _mm256_storeu_pd(pfn + p, blend4(kept, fn_old, fn));
+      const int active = touch & ~far;  // a far lane was not active, and stays so
+      for (int l = 0; l < 4; ++l) pact[p + static_cast<std::size_t>(l)] = (active >> l) & 1;
     } else {
       alignas(32) double r_ft[4], r_fn[4];
       _mm256_store_pd(r_ft, ft), _mm256_store_pd(r_fn, fn);
