@@ -7,10 +7,10 @@
 // Discs of several materials: each lane's parameters from the table, after the lanes far apart
 // are known (they need none), the rest the same. Rolling resistance: each lane's rolling spring
 // in the per-lane tail, in pair order, with the lane's values (disc_disc.hpp: rolling_step,
-// which the scalar kernel calls too). Cohesion: the lanes of a bond
-// take cohesion.hpp's law and energy in the lanes too, blended in by lane. Only the AVX2
-// instructions that round as their SSE2 and scalar forms do (add, sub, mul, div, sqrt, min, max,
-// compares, blends; no fused multiply-add).
+// which the scalar kernel calls too). Cohesion: the lanes of a bond take cohesion.hpp's law and
+// energy in the lanes too, blended in by lane. Only the AVX2 instructions that round as their
+// SSE2 and scalar forms do (add, sub, mul, div, sqrt, min, max, compares, blends; no fused
+// multiply-add).
 #include "contact/disc_disc_x4.hpp"
 
 #include "contact/disc_disc.hpp"
