@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "helpers.hpp"
@@ -42,19 +43,29 @@ std::uint64_t hash_after(Scene s, int threads, int steps) {
 struct Tallies {
   std::uint64_t hash = 0, searches = 0;
   double dissipated = 0.0, critical_dt = 0.0;
+  std::uint64_t stiffness = 0;  // the last search's per-block stiffness sums, hashed bit by bit
 };
 void check_same(const Tallies& a, const Tallies& b) {
   CHECK(a.hash == b.hash);
   CHECK(a.searches == b.searches);
   CHECK(a.dissipated == b.dissipated);  // bitwise: exact comparison on purpose
   CHECK(a.critical_dt == b.critical_dt);
+  // Every block's sum, not only the largest (which alone sets the critical step): a sum the
+  // threads added in another order would show only here.
+  CHECK(a.stiffness == b.stiffness);
 }
 Tallies tallies_after(Scene s, int threads, int steps) {
   SimulationOptions o;
   o.threads = threads;
   Simulation sim(std::move(s), o);
   sim.run(steps);
-  return {sim.state_hash(), sim.searches(), sim.energy().dissipated, sim.current_critical_dt()};
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the sums' bits
+  for (const double v : sim.world().stiffness_sum) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    h = (h ^ bits) * 1099511628211ull;
+  }
+  return {sim.state_hash(), sim.searches(), sim.energy().dissipated, sim.current_critical_dt(), h};
 }
 // The run of `s` with the scalar loops (SAND_SIMD=scalar) against the widest on 1 and 2 threads.
 Tallies same_as_scalar(const Scene& s, int steps = 150) {

@@ -74,19 +74,27 @@ TEST_CASE("the pair sort by first block equals std::sort, in parts, on any numbe
       parts.push_back({keys.data() + b, e - b});
     }
     for (const int team : {1, 2, 3}) {
-      INFO(nparts << " parts, threads " << team);
-      std::vector<std::uint32_t> start, cursors;
-      std::vector<std::uint64_t> sorted;
-      sort_by_first_block(parts, n_blocks, team, start, cursors, sorted);
-      CHECK(sorted == expect);
-      // Again into the same scratch (kept from search to search), from a smaller list.
-      std::vector<KeySpan> half = parts;
-      half.back().size /= 2;
-      std::vector<std::uint64_t> want;
-      for (const KeySpan& s : half) want.insert(want.end(), s.keys, s.keys + s.size);
-      std::sort(want.begin(), want.end());
-      sort_by_first_block(half, n_blocks, team, start, cursors, sorted);
-      CHECK(sorted == want);
+      // Even ranges of first blocks, and uneven ones (the contact stage's cut), one empty.
+      std::vector<std::size_t> uneven = {0};
+      for (int q = 1; q < team; ++q) uneven.push_back(n_blocks * (q == 1 ? 1 : 5) / 7);
+      if (team == 3) uneven.back() = uneven[1];  // the second range empty
+      uneven.push_back(n_blocks);
+      for (const std::size_t* cut : {static_cast<const std::size_t*>(nullptr),
+                                     static_cast<const std::size_t*>(uneven.data())}) {
+        INFO(nparts << " parts, threads " << team << (cut ? ", uneven ranges" : ""));
+        std::vector<std::uint32_t> start, cursors;
+        std::vector<std::uint64_t> sorted;
+        sort_by_first_block(parts, n_blocks, team, cut, start, cursors, sorted);
+        CHECK(sorted == expect);
+        // Again into the same scratch (kept from search to search), from a smaller list.
+        std::vector<KeySpan> half = parts;
+        half.back().size /= 2;
+        std::vector<std::uint64_t> want;
+        for (const KeySpan& s : half) want.insert(want.end(), s.keys, s.keys + s.size);
+        std::sort(want.begin(), want.end());
+        sort_by_first_block(half, n_blocks, team, cut, start, cursors, sorted);
+        CHECK(sorted == want);
+      }
     }
   }
   // Few pairs (a comparison sort).
@@ -96,7 +104,7 @@ TEST_CASE("the pair sort by first block equals std::sort, in parts, on any numbe
   std::sort(want.begin(), want.end());
   std::vector<std::uint32_t> start, cursors;
   std::vector<std::uint64_t> sorted;
-  sort_by_first_block(few, n_blocks, 2, start, cursors, sorted);
+  sort_by_first_block(few, n_blocks, 2, nullptr, start, cursors, sorted);
   CHECK(sorted == want);
   omp_set_num_threads(1);
 }

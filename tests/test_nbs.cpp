@@ -113,28 +113,32 @@ TEST_CASE("NBS maps wall pieces into cells exactly like all-pairs", "[nbs]") {
   compare(c, margin, &wp);
 }
 
-// NBS walks its cells in bands 32 columns wide (nbs.hpp): pairs and wall pieces across a band's
-// edge are found through the neighbouring band. The clouds above span fewer than 32 columns.
+// NBS walks its cells in bands of 2^kBandBits columns (nbs.hpp): pairs and wall pieces across a
+// band's edge are found through the neighbouring band. The clouds above span one band.
+constexpr int kBand = 1 << NbsSearch::kBandBits;  // columns a band
+
 TEST_CASE("NBS equals all-pairs across its column bands, with walls", "[nbs]") {
   const double rmin = 0.001, rmax = 0.003, margin = 0.0005, cell = 2 * rmax + margin;
+  const double width = 10.3 * kBand * cell;  // ~10 bands
   for (unsigned seed = 21; seed <= 24; ++seed) {
     Cloud c = random_cloud(seed, 4000, rmin, rmax, 0.25);
-    for (double& x : c.x) x *= 8.0;  // 2 m x 0.25 m: ~300 columns, ~10 bands
+    for (double& x : c.x) x *= width / 0.25;
     // Blocks on and either side of band edges (the lowest block sits at x = 0: columns count
     // from there), at every height.
     c.x.push_back(-0.01), c.y.push_back(0.0), c.r.push_back(rmax);
-    for (int band = 1; band < 9; ++band)
+    for (int band = 1; band < 10; ++band)
       for (int k = 0; k < 12; ++k) {
-        const double edge = -0.01 + 32 * band * cell, y = 0.02 * k;
+        const double edge = -0.01 + kBand * band * cell, y = 0.02 * k;
         c.x.push_back(edge), c.y.push_back(y), c.r.push_back(rmax);
         c.x.push_back(edge - 0.0055), c.y.push_back(y + 0.004), c.r.push_back(0.0025);
         c.x.push_back(edge + 0.0055), c.y.push_back(y - 0.004), c.r.push_back(0.0025);
       }
     Scene s;
     s.add_material(test::material(2500, 1e5));
-    test::segment(s, {-0.02, -0.005}, {2.05, -0.005});  // one long floor piece across all bands
-    test::segment(s, {0.1, 0.3}, {1.9, 0.0});           // a slanted line across all bands
-    test::segment(s, {0.63, -0.01}, {0.63, 0.26});      // upright, near a band edge
+    test::segment(s, {-0.02, -0.005}, {width + 0.05, -0.005});  // one long floor piece
+    test::segment(s, {0.1, 0.3}, {width - 0.1, 0.0});           // a slanted line across all bands
+    const double upright = -0.01 + 3 * kBand * cell + 0.001;    // near a band edge
+    test::segment(s, {upright, -0.01}, {upright, 0.26});
     const WallPieces wp = compile_walls(s.walls, cell, rmin);
     compare(c, margin, &wp, false);
   }
@@ -145,16 +149,44 @@ TEST_CASE("NBS on several threads (runs of bands each) equals all-pairs", "[nbs]
   // threads; pairs across the edge between two threads' runs must be found exactly once.
   const double rmin = 0.001, rmax = 0.003, margin = 0.0005, cell = 2 * rmax + margin;
   Cloud c = random_cloud(31, 20000, rmin, rmax, 0.25);
-  for (double& x : c.x) x *= 8.0;  // ~10 bands
+  const double width = 10.3 * kBand * cell;  // ~10 bands
+  for (double& x : c.x) x *= width / 0.25;
   REQUIRE(static_cast<std::ptrdiff_t>(c.x.size()) > kParallelBlocks);
   Scene s;
   s.add_material(test::material(2500, 1e5));
-  test::segment(s, {-0.02, -0.005}, {2.05, -0.005});
+  test::segment(s, {-0.02, -0.005}, {width + 0.05, -0.005});
   const WallPieces wp = compile_walls(s.walls, cell, rmin);
   for (const int threads : {2, 3}) {
     INFO("threads " << threads);
     omp_set_num_threads(threads);
     compare(c, margin, &wp, false);
+  }
+  omp_set_num_threads(1);
+}
+
+TEST_CASE("NBS on several threads splits a band between rows and equals all-pairs", "[nbs]") {
+  // The threads' runs start at the row nearest an equal share of the blocks, within a band: a
+  // walk that starts there must still pair its first row with the row below, which the thread
+  // before it walked. Narrower than a band (30 columns; 190, as the 40,000-disc benchmark pile)
+  // and 2.7 bands wide, about 1.5 blocks a cell.
+  const double rmin = 0.001, rmax = 0.003, margin = 0.0005, cell = 2 * rmax + margin;
+  for (const int columns : {30, 190, kBand * 27 / 10}) {
+    const int n = 20000;
+    const double width = columns * cell, height = n / (1.5 * columns) * cell;
+    Cloud c = random_cloud(41 + static_cast<unsigned>(columns), n, rmin, rmax, 1.0);
+    for (double& x : c.x) x *= width;
+    for (double& y : c.y) y *= height;
+    REQUIRE(static_cast<std::ptrdiff_t>(c.x.size()) > kParallelBlocks);
+    Scene s;
+    s.add_material(test::material(2500, 1e5));
+    test::segment(s, {-0.02, -0.005}, {width + 0.02, -0.005});
+    test::segment(s, {width + 0.002, 0.0}, {width + 0.002, height});
+    const WallPieces wp = compile_walls(s.walls, cell, rmin);
+    for (const int threads : {2, 3, 4}) {
+      INFO("columns " << columns << ", threads " << threads);
+      omp_set_num_threads(threads);
+      compare(c, margin, &wp, false);
+    }
   }
   omp_set_num_threads(1);
 }

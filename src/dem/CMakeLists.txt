@@ -12,6 +12,7 @@ add_library(sand_dem STATIC
   search/nbs.cpp
   search/key_sort.cpp
   search/search_stage.cpp
+  search/stiffness_sums.cpp
   search/reorder_stage.cpp
   contact/restitution.cpp
   contact/pair_params.cpp

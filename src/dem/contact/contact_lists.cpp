@@ -1,5 +1,6 @@
 #include "contact/contact_lists.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -42,24 +43,41 @@ void refresh_dashpots(BlockPairs& pairs, const std::vector<double>& inv_mass,
   }
 }
 
-double merge_block_pairs(BlockPairs& pairs, BlockPairs& out, const std::vector<std::uint64_t>& cand,
-                         const std::vector<double>& inv_mass, const std::vector<std::uint16_t>& mat,
-                         const PairTable& table) {
+void begin_pair_merge(const BlockPairs& pairs, BlockPairs& out, std::size_t candidates) {
   out.rolling_history = pairs.rolling_history;
-  out.resize(cand.size());
-  double dropped = 0.0;
-  std::size_t o = 0;
-  for (std::size_t k = 0; k < cand.size(); ++k) {
+  out.resize(candidates);
+}
+
+void merge_pair_range(const BlockPairs& pairs, BlockPairs& out,
+                      const std::vector<std::uint64_t>& cand, const std::vector<double>& inv_mass,
+                      const std::vector<std::uint16_t>& mat, const PairTable& table,
+                      std::int32_t b0, std::int32_t b1, std::vector<double>& dropped) {
+  // The blocks' slices: candidates from (b0, 0) up to (b1, 0), old pairs from i = b0 up to b1.
+  const auto key_at = [](std::int32_t b) {
+    return std::uint64_t{static_cast<std::uint32_t>(b)} << 32;
+  };
+  const std::size_t k0 = static_cast<std::size_t>(
+      std::lower_bound(cand.begin(), cand.end(), key_at(b0)) - cand.begin());
+  const std::size_t k1 = static_cast<std::size_t>(
+      std::lower_bound(cand.begin() + static_cast<std::ptrdiff_t>(k0), cand.end(), key_at(b1)) -
+      cand.begin());
+  std::size_t o = static_cast<std::size_t>(std::lower_bound(pairs.i.begin(), pairs.i.end(), b0) -
+                                           pairs.i.begin());
+  const std::size_t o1 = static_cast<std::size_t>(
+      std::lower_bound(pairs.i.begin() + static_cast<std::ptrdiff_t>(o), pairs.i.end(), b1) -
+      pairs.i.begin());
+  auto drop = [&](std::size_t q) {
+    if (pairs.active[q])
+      dropped.push_back(0.5 * pairs.ft[q] * pairs.ft[q] /
+                        table(mat[pairs.i[q]], mat[pairs.j[q]]).kt);
+  };
+  for (std::size_t k = k0; k < k1; ++k) {
     const std::int32_t a = static_cast<std::int32_t>(key_hi(cand[k]));
     const std::int32_t b = static_cast<std::int32_t>(key_lo(cand[k]));
     // Old pairs not among the candidates are dropped.
-    while (o < pairs.size() && pair_key(pairs.i[o], pairs.j[o]) < cand[k]) {
-      if (pairs.active[o])
-        dropped += 0.5 * pairs.ft[o] * pairs.ft[o] / table(mat[pairs.i[o]], mat[pairs.j[o]]).kt;
-      ++o;
-    }
+    while (o < o1 && pair_key(pairs.i[o], pairs.j[o]) < cand[k]) drop(o++);
     out.i[k] = a, out.j[k] = b;
-    const bool kept = o < pairs.size() && pairs.i[o] == a && pairs.j[o] == b;
+    const bool kept = o < o1 && pairs.i[o] == a && pairs.j[o] == b;
     // A kept pair's dashpot is the same two blocks' (masses and materials are fixed at a block's
     // creation): copied, not recomputed (a table look-up and a square root per pair).
     out.cn[k] = kept ? pairs.cn[o] : dashpot(table(mat[a], mat[b]), inv_mass[a] + inv_mass[b]);
@@ -69,11 +87,7 @@ double merge_block_pairs(BlockPairs& pairs, BlockPairs& out, const std::vector<s
     if (out.rolling_history) out.mr[k] = kept ? pairs.mr[o] : 0.0;
     if (kept) ++o;
   }
-  for (; o < pairs.size(); ++o)
-    if (pairs.active[o])
-      dropped += 0.5 * pairs.ft[o] * pairs.ft[o] / table(mat[pairs.i[o]], mat[pairs.j[o]]).kt;
-  std::swap(pairs, out);  // the old list's storage is the next merge's scratch
-  return dropped;
+  while (o < o1) drop(o++);
 }
 
 double merge_wall_contacts(WallContacts& wc, const std::vector<std::uint64_t>& cand,

@@ -8,6 +8,7 @@
 // search method.
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "model/wall_pieces.hpp"
@@ -89,14 +90,24 @@ struct Incidence {
   void build(const WallContacts& w, std::size_t n_blocks);
 };
 
-// Replace `pairs` by the candidates, carrying history of pairs present in both. `scratch` is
-// written and swapped in (it returns holding the old list): kept between searches, its storage
-// is reused, so a search faults in no fresh pages (at 1e6 discs a list is ~75 MB).
-// Returns the tangential strain energy (J) of active contacts that were dropped.
-double merge_block_pairs(BlockPairs& pairs, BlockPairs& scratch,
-                         const std::vector<std::uint64_t>& candidates,
-                         const std::vector<double>& inv_mass, const std::vector<std::uint16_t>& mat,
-                         const struct PairTable& table);
+// Replace `pairs` by the candidates, carrying history of pairs present in both, in three steps:
+// begin_pair_merge sizes `scratch` for the candidates; merge_pair_range writes the entries of
+// the candidates whose first block lies in [b0, b1) at the candidates' own indices (so ranges
+// of blocks may be merged on different threads, each reading and writing only its blocks'
+// slices of the lists, all sorted by (i, j)), and appends to `dropped`, in list order, the
+// tangential strain energy (J) of each active contact of those blocks that was dropped;
+// finish_pair_merge swaps `scratch` in (it returns holding the old list: kept between
+// searches, its storage is reused, so a search faults in no fresh pages; at 1e6 discs a list is
+// ~75 MB).
+void begin_pair_merge(const BlockPairs& pairs, BlockPairs& scratch, std::size_t candidates);
+void merge_pair_range(const BlockPairs& pairs, BlockPairs& scratch,
+                      const std::vector<std::uint64_t>& candidates,
+                      const std::vector<double>& inv_mass, const std::vector<std::uint16_t>& mat,
+                      const struct PairTable& table, std::int32_t b0, std::int32_t b1,
+                      std::vector<double>& dropped);
+inline void finish_pair_merge(BlockPairs& pairs, BlockPairs& scratch) {
+  std::swap(pairs, scratch);
+}
 // Recomputes every pair's dashpot coefficient from the blocks (the merge copies a kept pair's):
 // for lists that come from outside, a checkpoint.
 void refresh_dashpots(BlockPairs& pairs, const std::vector<double>& inv_mass,

@@ -81,8 +81,8 @@ void radix_sort(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp, 
 }
 
 void sort_by_first_block(const std::vector<KeySpan>& parts, std::size_t n_blocks, int team,
-                         std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& cursors,
-                         std::vector<std::uint64_t>& sorted) {
+                         const std::size_t* cut, std::vector<std::uint32_t>& start,
+                         std::vector<std::uint32_t>& cursors, std::vector<std::uint64_t>& sorted) {
   std::size_t m = 0;
   for (const KeySpan& s : parts) m += s.size;
   if (m < 4096) {
@@ -96,44 +96,55 @@ void sort_by_first_block(const std::vector<KeySpan>& parts, std::size_t n_blocks
   grow_to(start, n + 1);
   grow_to(cursors, n);
   team = std::max(team, 1);
-  std::vector<std::size_t> range_total(static_cast<std::size_t>(team), 0);
+  const std::size_t ranges = static_cast<std::size_t>(team);
+  auto range_begin = [&](std::size_t q) { return cut ? cut[q] : n * q / ranges; };
+  std::vector<std::size_t> range_total(ranges, 0);
   std::uint64_t* const out = sorted.data();
   std::uint32_t* const cur = cursors.data();
   std::uint32_t* const first = start.data();
-  // Each thread owns a range of first blocks: it reads every part but counts, places and sorts
-  // only its blocks' pairs, so no two threads write to the same cache lines (bar the ranges'
-  // ends) and each sorts the pairs it wrote itself.
+  // Each range of first blocks (one a thread, or several if the team is smaller) is counted,
+  // placed and sorted by one thread: it reads every part but takes only its blocks' pairs, so no
+  // two threads write to the same cache lines (bar the ranges' ends) and each sorts the pairs it
+  // wrote itself.
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    const auto [t, nt, b0, b1] = thread_share(n);
-    const std::size_t width = b1 - b0;
-    std::fill(first + b0, first + b1, 0u);
-    for (const KeySpan& s : parts)
-      for (std::size_t k = 0; k < s.size; ++k) {
-        const std::size_t i = key_hi(s.keys[k]);
-        if (i - b0 < width) ++first[i];  // unsigned: i in [b0, b1)
-      }
-    std::size_t total = 0;
-    for (std::size_t b = b0; b < b1; ++b) total += first[b];
-    range_total[t] = total;
-#pragma omp barrier
-    std::size_t run = 0;
-    for (std::size_t u = 0; u < t; ++u) run += range_total[u];
-    for (std::size_t b = b0; b < b1; ++b) {
-      const std::uint32_t c = first[b];
-      first[b] = cur[b] = static_cast<std::uint32_t>(run);
-      run += c;
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    for (std::size_t q = t; q < ranges; q += nt) {
+      const std::size_t b0 = range_begin(q), width = range_begin(q + 1) - b0;
+      std::fill(first + b0, first + b0 + width, 0u);
+      for (const KeySpan& s : parts)
+        for (std::size_t k = 0; k < s.size; ++k) {
+          const std::size_t i = key_hi(s.keys[k]);
+          if (i - b0 < width) ++first[i];  // unsigned: i in [b0, b0 + width)
+        }
+      std::size_t total = 0;
+      for (std::size_t b = b0; b < b0 + width; ++b) total += first[b];
+      range_total[q] = total;
     }
-    if (t + 1 == nt) first[n] = static_cast<std::uint32_t>(m);
-    for (const KeySpan& s : parts)
-      for (std::size_t k = 0; k < s.size; ++k) {
-        const std::uint64_t key = s.keys[k];
-        const std::size_t i = key_hi(key);
-        if (i - b0 < width) out[cur[i]++] = key;
+#pragma omp barrier
+    for (std::size_t q = t; q < ranges; q += nt) {
+      const std::size_t b0 = range_begin(q), b1 = range_begin(q + 1), width = b1 - b0;
+      std::size_t run = 0;
+      for (std::size_t u = 0; u < q; ++u) run += range_total[u];
+      for (std::size_t b = b0; b < b1; ++b) {
+        const std::uint32_t c = first[b];
+        first[b] = cur[b] = static_cast<std::uint32_t>(run);
+        run += c;
       }
+      if (q + 1 == ranges) first[n] = static_cast<std::uint32_t>(m);
+      for (const KeySpan& s : parts)
+        for (std::size_t k = 0; k < s.size; ++k) {
+          const std::uint64_t key = s.keys[k];
+          const std::size_t i = key_hi(key);
+          if (i - b0 < width) out[cur[i]++] = key;
+        }
+    }
 #pragma omp barrier
     // Each block's few partners (first[b1] is the next range's: after the barrier).
-    for (std::size_t b = b0; b < b1; ++b) sort_few(out + first[b], first[b + 1] - first[b]);
+    for (std::size_t q = t; q < ranges; q += nt)
+      for (std::size_t b = range_begin(q); b < range_begin(q + 1); ++b)
+        sort_few(out + first[b], first[b + 1] - first[b]);
   }
 }
 

@@ -32,8 +32,10 @@ struct KeySpan {
 // i's few partners by a sorting network (2-4 of them) or insertion. O(pairs + blocks), and when the
 // blocks are numbered in space (re-ordering, or a generator's rows) the scatter writes nearly in
 // order. `start` and `cursors` are scratch kept between searches (no fresh pages to fault in).
+// The `team` threads take ranges of first blocks: `cut` (team + 1 block indices, 0 to n_blocks)
+// when given, even ranges otherwise; the result is the same.
 void sort_by_first_block(const std::vector<KeySpan>& parts, std::size_t n_blocks, int team,
-                         std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& cursors,
-                         std::vector<std::uint64_t>& sorted);
+                         const std::size_t* cut, std::vector<std::uint32_t>& start,
+                         std::vector<std::uint32_t>& cursors, std::vector<std::uint64_t>& sorted);
 
 }  // namespace dem

@@ -55,6 +55,7 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   // result on any number of them (the walk's lists are sorted, the sorts are stable).
   const int team = static_cast<std::ptrdiff_t>(in.n) > kParallelBlocks ? omp_get_max_threads() : 1;
   const CellFrame f = CellFrame::fit(in);
+  const std::size_t* cut = in.parts == team && team > 1 ? in.cut : nullptr;  // (search.hpp)
   // Cells are walked band by band (2^kBandBits columns wide), row by row within a band, so the
   // blocks a walk touches stay within a band's width whatever the domain's (nbs.hpp).
   // Pack (band, row, column within the band, block) into one 64-bit word, block in the low
@@ -70,12 +71,15 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   grow_to(keyed_, in.n);
   if (packed) {
     const std::uint64_t in_band = (std::uint64_t{1} << bs) - 1;
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(in.n);
-#pragma omp parallel for num_threads(team) if (team > 1) schedule(static)
-    for (std::ptrdiff_t a = 0; a < n; ++a) {
-      const std::uint64_t cy = f.row(in.y[a]), cx = f.col(in.x[a]);
-      keyed_[a] = (((((cx >> bs) << br | cy) << bs) | (cx & in_band)) << bb) |
-                  static_cast<std::uint64_t>(a);
+#pragma omp parallel num_threads(team) if (team > 1)
+    {
+      const auto [t, nt, lo, hi] = thread_share(in.n);
+      const std::size_t a0 = cut && nt == static_cast<std::size_t>(team) ? cut[t] : lo;
+      const std::size_t a1 = cut && nt == static_cast<std::size_t>(team) ? cut[t + 1] : hi;
+      for (std::size_t a = a0; a < a1; ++a) {
+        const std::uint64_t cy = f.row(in.y[a]), cx = f.col(in.x[a]);
+        keyed_[a] = (((((cx >> bs) << br | cy) << bs) | (cx & in_band)) << bb) | a;
+      }
     }
   }
   if (packed && in.n < 4096) {  // small: a comparison sort beats the radix passes
@@ -112,23 +116,40 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
     const auto [t, nt, lo, hi] = thread_share(in.n);
     if (t == 0) parts = static_cast<int>(nt);
     std::vector<Cell>& list = t == 0 ? cells_ : cell_lists_[t];
-    list.clear();
+    // A cell starts where the key changes, which is close to random (a cell holds one or two
+    // blocks): each block writes its entry at the list's end, which only a new cell keeps (no
+    // branch); a cell ends where the next begins. The cells are counted first, so the list holds
+    // as many as there are (plus the slot the blocks after the last one write into).
+    auto cell_key = [&](std::size_t k) {
+      if (packed) {
+        const std::uint64_t v = keyed_[k] >> bb;
+        return (v >> (br + bs)) << (32 + kBandBits) | ((v >> bs) & row_mask) << kBandBits |
+               (v & cib_mask);
+      }
+      const std::uint32_t a = static_cast<std::uint32_t>(keyed_[k] & block_mask);
+      return walk_key(f.row(in.y[a]), f.col(in.x[a]));
+    };
+    std::size_t count = 0;
+    std::uint64_t last_key = 0;
+    for (std::size_t k = lo; k < hi; ++k) {
+      const std::uint64_t ck = cell_key(k);
+      count += static_cast<std::size_t>((k == lo) | (ck != last_key));
+      last_key = ck;
+    }
+    list.resize(count + 1);
+    Cell* cell = list.data();
+    std::size_t m = 0;
     for (std::size_t k = lo; k < hi; ++k) {
       const std::uint32_t a = static_cast<std::uint32_t>(keyed_[k] & block_mask);
       pts_[k] = {in.x[a], in.y[a], in.r[a], a};
-      std::uint64_t ck;
-      if (packed) {
-        const std::uint64_t v = keyed_[k] >> bb;
-        ck = (v >> (br + bs)) << (32 + kBandBits) | ((v >> bs) & row_mask) << kBandBits |
-             (v & cib_mask);
-      } else {
-        ck = walk_key(f.row(in.y[a]), f.col(in.x[a]));
-      }
-      if (list.empty() || list.back().key != ck)
-        list.push_back({ck, static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k + 1)});
-      else
-        list.back().end = static_cast<std::uint32_t>(k + 1);
+      const std::uint64_t ck = cell_key(k);
+      cell[m] = {ck, static_cast<std::uint32_t>(k), 0};
+      m += static_cast<std::size_t>((k == lo) | (ck != last_key));
+      last_key = ck;
     }
+    for (std::size_t c = 0; c + 1 < m; ++c) cell[c].end = cell[c + 1].begin;
+    if (m > 0) cell[m - 1].end = static_cast<std::uint32_t>(hi);
+    list.resize(m);
   }
   for (int t = 1; t < parts; ++t) {
     const std::vector<Cell>& list = cell_lists_[t];
@@ -147,9 +168,9 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
   const WalkBlock* P = pts_.data();
   auto by_key = [](const Cell& c, std::uint64_t k) { return c.key < k; };
   constexpr std::uint32_t last_in_band = (1u << kBandBits) - 1;
-  // Walks cells [c_begin, c_end) (c_begin a band's first cell; prev_band its previous band's
-  // first cell) and writes the pairs into found[0, m); returns m.
-  auto walk = [&](std::size_t c_begin, std::size_t c_end, std::size_t prev_band,
+  // Walks cells [c_begin, c_end) (c_begin a row's first cell, in band `band`) and writes the
+  // pairs into found[0, m); returns m.
+  auto walk = [&](std::size_t c_begin, std::size_t c_end, std::size_t band,
                   std::vector<std::uint64_t>& found) {
     std::size_t m = 0;
     auto room = [&](std::size_t more) {
@@ -177,21 +198,26 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
     };
     // Walk the cells band by band, row by row; `lower` points into the band's row below and
     // only moves forward. A cell at a band's edge finds its neighbours across the edge by key.
-    std::size_t row_begin = c_begin;       // first cell of the current (band, row)
-    std::size_t lower = 0, lower_end = 0;  // cells of (band, row - 1) (empty range if none)
-    std::size_t band_begin = prev_band;    // first cell of the current band
-    std::size_t left = 0, right = 0;       // fingers into the bands left and right of it
+    // A walk that starts within a band starts with that band's row below its first row.
+    std::size_t band_begin = band_start_[band];  // first cell of the current band
+    std::size_t left = band > 0 ? band_start_[band - 1] : 0, right = c_begin;  // fingers into
+    // the bands left and right of it
+    std::size_t row_begin = c_begin;                   // first cell of the current (band, row)
+    std::size_t lower = c_begin, lower_end = c_begin;  // cells of (band, row - 1) (or empty)
+    if (c_begin < c_end) {
+      const std::uint64_t row_key = cells_[c_begin].key >> kBandBits;
+      while (lower > band_begin && (cells_[lower - 1].key >> kBandBits) + 1 == row_key) --lower;
+    }
     for (std::size_t c = c_begin; c < c_end; ++c) {
       const std::uint64_t key = cells_[c].key;
       const std::uint32_t cy = cell_row(key), cx = cell_col(key);
-      if (c == c_begin || cell_band(cells_[c - 1].key) != cell_band(key)) {  // a new band
+      if (c > c_begin && cell_band(cells_[c - 1].key) != cell_band(key)) {  // a new band
         left = band_begin;  // the previous band's first cell
         band_begin = right = c;
       }
-      if (c == c_begin || (cells_[c - 1].key >> kBandBits) != (key >> kBandBits)) {  // new row
+      if (c > c_begin && (cells_[c - 1].key >> kBandBits) != (key >> kBandBits)) {  // new row
         const std::size_t prev_begin = row_begin;
-        const bool have_prev = c > c_begin &&
-                               (cells_[c - 1].key >> kBandBits) + 1 == (key >> kBandBits) &&
+        const bool have_prev = (cells_[c - 1].key >> kBandBits) + 1 == (key >> kBandBits) &&
                                cell_band(cells_[c - 1].key) == cell_band(key);
         row_begin = c;
         lower = have_prev ? prev_begin : c;
@@ -222,30 +248,51 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
     }
     return m;
   };
-  // The bands' first cells, and the threads' runs of bands.
+  // The bands' first cells, and the threads' runs of rows: each thread's run starts at the first
+  // cell of the row whose first block is nearest t n / walkers, so the threads walk about the
+  // same number of blocks however few bands the domain has (a 40,000-disc pile is 6 bands wide).
   band_start_.clear();
   for (std::size_t c = 0; c < cells_.size(); ++c)
     if (c == 0 || cell_band(cells_[c - 1].key) != cell_band(cells_[c].key))
       band_start_.push_back(c);
   const std::size_t nbands = band_start_.size();
   band_start_.push_back(cells_.size());
-  const int walkers = std::min<int>(team, static_cast<int>(nbands));
-  std::vector<std::size_t> first_band(static_cast<std::size_t>(walkers) + 1, nbands);
-  first_band[0] = 0;
-  for (int t = 1, b = 0; t < walkers; ++t) {  // the band whose first block is nearest t n / walkers
+  const int walkers = team;  // cells_ holds at least one cell (in.n > 0)
+  std::vector<std::size_t> first_cell(static_cast<std::size_t>(walkers) + 1, cells_.size());
+  std::vector<std::size_t> band_of(static_cast<std::size_t>(walkers) + 1, nbands - 1);
+  first_cell[0] = 0, band_of[0] = 0;
+  auto row_start = [&](std::size_t c) {  // the first cell of c's (band, row)
+    while (c > 0 && (cells_[c - 1].key >> kBandBits) == (cells_[c].key >> kBandBits)) --c;
+    return c;
+  };
+  for (int t = 1; t < walkers; ++t) {
     const std::size_t goal = in.n * static_cast<std::size_t>(t) / static_cast<std::size_t>(walkers);
-    while (b + 1 < static_cast<int>(nbands) && cells_[band_start_[b + 1]].begin <= goal) ++b;
-    first_band[t] = std::max<std::size_t>(first_band[t - 1], static_cast<std::size_t>(b));
+    const std::size_t at = static_cast<std::size_t>(
+        std::partition_point(cells_.begin(), cells_.end(),
+                             [&](const Cell& cell) { return cell.begin < goal; }) -
+        cells_.begin());
+    std::size_t c = at < cells_.size() ? row_start(at) : cells_.size();
+    if (at < cells_.size() && c < at) {  // the row's start or the next row's, the nearer
+      std::size_t next = at;
+      while (next < cells_.size() &&
+             (cells_[next].key >> kBandBits) == (cells_[at].key >> kBandBits))
+        ++next;
+      const std::size_t next_first = next < cells_.size() ? cells_[next].begin : in.n;
+      if (next_first - goal < goal - cells_[c].begin) c = next;
+    }
+    first_cell[t] = std::max(first_cell[t - 1], c);
+    band_of[t] = static_cast<std::size_t>(
+        std::upper_bound(band_start_.begin(), band_start_.begin() + nbands, first_cell[t]) -
+        band_start_.begin() - 1);
   }
   if (walk_lists_.size() < static_cast<std::size_t>(walkers)) walk_lists_.resize(walkers);
   std::vector<KeySpan> walked(static_cast<std::size_t>(walkers));
 #pragma omp parallel num_threads(walkers) if (walkers > 1)
   for (int t = omp_get_thread_num(); t < walkers; t += omp_get_num_threads()) {
-    const std::size_t b0 = first_band[t], b1 = first_band[t + 1];
-    if (b0 >= b1) continue;
+    const std::size_t c0 = first_cell[t], c1 = first_cell[t + 1];
+    if (c0 >= c1) continue;
     std::vector<std::uint64_t>& list = t == 0 ? out.scratch : walk_lists_[t];
-    const std::size_t m =
-        walk(band_start_[b0], band_start_[b1], b0 > 0 ? band_start_[b0 - 1] : 0, list);
+    const std::size_t m = walk(c0, c1, band_of[t], list);
     walked[t] = {list.data(), m};
   }
   if (in.walls && !in.walls->pieces.empty()) {
@@ -281,7 +328,7 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
       }
     }
   }
-  sort_by_first_block(walked, in.n, team, start_, cursors_, out.block_pairs);
+  sort_by_first_block(walked, in.n, team, cut, start_, cursors_, out.block_pairs);
   std::sort(out.wall_pairs.begin(), out.wall_pairs.end());
 }
 

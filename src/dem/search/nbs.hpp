@@ -6,13 +6,16 @@
 // blocks' (row, column) keys instead, and walk the lower row with a pointer that only advances
 // (still no binary search). Memory is then O(N) whatever the domain's size or the blocks'
 // spread: a run-out 1000 times longer than the pile costs no more memory. The columns are cut
-// into bands 32 cells wide, walked one after the other (rows within a band), so the blocks one
+// into bands 256 cells wide, walked one after the other (rows within a band), so the blocks one
 // stretch of the walk touches sit within a band's width, not across a whole row of a 10,000-disc
 // wide pile; a cell on a band's edge finds its neighbours in the next band with a pointer that
-// only advances, too. The walk reads a copy of the blocks made in walk order and writes pairs
-// without a branch. Walls: each piece is matched with the occupied cells of its bounding
-// rectangle (one binary search per row and occupied band of the rectangle; a piece's rectangle
-// is at most a cell thick), so a long floor under empty ground costs neither memory nor time.
+// only advances, too. (A pile narrower than a band is walked row by row, the order in which a
+// generator numbers its blocks: the walk then reads the blocks nearly in turn. Bands 32 cells
+// wide were 3-5 % slower a search at 40,000 discs and no faster at 1e6: docs/performance.md.) The
+// walk reads a copy of the blocks made in walk order and writes pairs without a branch. Walls: each
+// piece is matched with the occupied cells of its bounding rectangle (one binary search per row and
+// occupied band of the rectangle; a piece's rectangle is at most a cell thick), so a long floor
+// under empty ground costs neither memory nor time.
 #pragma once
 #include "search/search.hpp"
 
@@ -22,7 +25,7 @@ class NbsSearch final : public Search {
  public:
   // Cells are walked in bands of 2^kBandBits columns (row by row within a band): the blocks a
   // walk touches stay within a band's width, not a whole row of a wide domain.
-  static constexpr int kBandBits = 5;
+  static constexpr int kBandBits = 8;
   void find(const SearchInput& in, Candidates& out) override;
   std::size_t memory_bytes() const override;
   const char* name() const override { return "nbs"; }

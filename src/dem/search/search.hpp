@@ -22,6 +22,12 @@ struct SearchInput {
   double margin = 0.0;  // m, pairs closer than this (surface to surface) are candidates
   double r_max = 0.0;   // m, largest radius
   const WallPieces* walls = nullptr;
+  // The threads' ranges of blocks (parts + 1 block indices: the contact stage's cut,
+  // block_ranges.hpp), or none. The per-block passes of a search on that many threads follow it,
+  // so each thread reads and writes mostly the blocks its core moved and will compute contacts
+  // for; otherwise (or on another number of threads) they split the blocks evenly.
+  const std::size_t* cut = nullptr;
+  int parts = 0;
 };
 
 struct Candidates {

@@ -7,16 +7,17 @@
 #include <exception>
 #include <limits>
 
+#include "block_ranges.hpp"
 #include "contact/rolling.hpp"
 #include "geometry/closest_point.hpp"
 #include "model/piece_distance.hpp"
 #include "parallel.hpp"
+#include "search/stiffness_sums.hpp"
 #include "world.hpp"
 
 namespace dem {
 
 namespace {
-void add_disc_and_wall_stiffness(World& w, const std::vector<std::uint64_t>& pairs);
 double critical_dt_from_sums(World& w);
 }  // namespace
 
@@ -25,6 +26,8 @@ void run_search(World& w) {
   SearchInput in;
   in.x = B.x.data(), in.y = B.y.data(), in.r = B.radius.data(), in.n = B.size();
   in.margin = w.margin, in.r_max = w.r_max, in.walls = &w.walls;
+  const BlockRanges ranges = block_ranges(w);
+  in.cut = ranges.at, in.parts = ranges.count;
   w.search->find(in, w.candidates);
   // Dead walls take no part: drop their pieces from the candidates.
   auto& wp = w.candidates.wall_pairs;
@@ -34,43 +37,63 @@ void run_search(World& w) {
            wp.end());
   // Pairs that involve a polygon go to their own lists (a disc-only scene skips this).
   if (w.polygons) split_candidates(w.candidates, B.kind, w.poly_candidates);
-  // Two independent tasks, side by side on two threads: the merge of the disc pairs (and the
-  // positions kept for the search trigger), and the merge of the wall contacts with the
-  // stiffness sums of the critical time step (which read the pairs from the candidates, the
-  // list the merge writes out). Each task runs in its own fixed order, so the results are the
-  // same on one thread or two.
-  double dropped_pairs = 0.0, dropped_walls = 0.0;
-  std::exception_ptr error[2];  // an exception may not leave a section: carried out, rethrown
-  auto task = [&](int k, auto&& work) {
+  // The merge of the disc pairs (with the positions kept for the search trigger) and the
+  // critical time step's stiffness sums, by the contact stage's ranges of blocks
+  // (block_ranges.hpp): each thread merges and sums its own blocks' slices of the lists, which it
+  // wrote in the contact stage and reads there next (contact_lists.hpp, stiffness_sums.hpp). The
+  // last thread also merges the wall contacts, which the sums' second phase reads. Each range
+  // keeps the one-pass order, so the results are the same bits on any number of threads.
+  const std::size_t nr = static_cast<std::size_t>(ranges.count);
+  const std::vector<std::uint64_t>& keys = w.candidates.block_pairs;
+  begin_pair_merge(w.s.pairs, w.spare_pairs, keys.size());
+  w.search_x.resize(B.size()), w.search_y.resize(B.size());
+  w.stiffness_sum.resize(B.size());
+  std::vector<std::vector<double>> dropped(nr);  // each range's dropped energy terms, in order
+  std::vector<SeamTerms> seams(nr);
+  double dropped_walls = 0.0;
+  std::vector<std::exception_ptr> error(nr);  // an exception may not leave the region: rethrown
+  auto guarded = [&](std::size_t q, auto&& work) {
+    if (error[q]) return;
     try {
       work();
     } catch (...) {
-      error[k] = std::current_exception();
+      error[q] = std::current_exception();
     }
   };
-  auto pairs_task = [&] {
-    dropped_pairs = merge_block_pairs(w.s.pairs, w.spare_pairs, w.candidates.block_pairs,
-                                      B.inv_mass, B.material, w.table);
-    w.search_x.assign(B.x.begin(), B.x.end());
-    w.search_y.assign(B.y.begin(), B.y.end());
-  };
-  auto walls_task = [&] {
-    dropped_walls = merge_wall_contacts(w.s.wall_contacts, w.candidates.wall_pairs, w.walls,
-                                        B.inv_mass, B.material, w.table);
-    w.incidence.build(w.s.wall_contacts, B.size());
-    add_disc_and_wall_stiffness(w, w.candidates.block_pairs);
-  };
-  const bool side_by_side =
-      omp_get_max_threads() > 1 && static_cast<std::ptrdiff_t>(B.size()) > kParallelBlocks;
-#pragma omp parallel sections num_threads(2) if (side_by_side)
+#pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
   {
-#pragma omp section
-    task(0, pairs_task);
-#pragma omp section
-    task(1, walls_task);
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    for (std::size_t q = static_cast<std::size_t>(t); q < nr; q += static_cast<std::size_t>(team))
+      guarded(q, [&] {
+        const std::int32_t b0 = static_cast<std::int32_t>(ranges.at[q]);
+        const std::int32_t b1 = static_cast<std::int32_t>(ranges.at[q + 1]);
+        merge_pair_range(w.s.pairs, w.spare_pairs, keys, B.inv_mass, B.material, w.table, b0, b1,
+                         dropped[q]);
+        std::copy(B.x.begin() + b0, B.x.begin() + b1, w.search_x.begin() + b0);
+        std::copy(B.y.begin() + b0, B.y.begin() + b1, w.search_y.begin() + b0);
+        stiffness_seam(w, keys, b0, b1, seams[q]);
+        if (q + 1 == nr) {
+          dropped_walls = merge_wall_contacts(w.s.wall_contacts, w.candidates.wall_pairs, w.walls,
+                                              B.inv_mass, B.material, w.table);
+          w.incidence.build(w.s.wall_contacts, B.size());
+        }
+      });
+#pragma omp barrier
+    bool failed = false;
+    for (const std::exception_ptr& e : error) failed |= static_cast<bool>(e);
+    if (!failed)
+      for (std::size_t q = static_cast<std::size_t>(t); q < nr; q += static_cast<std::size_t>(team))
+        guarded(q, [&] {
+          stiffness_range(w, keys, static_cast<std::int32_t>(ranges.at[q]),
+                          static_cast<std::int32_t>(ranges.at[q + 1]), seams, q);
+        });
   }
   for (const std::exception_ptr& e : error)
     if (e) std::rethrow_exception(e);
+  finish_pair_merge(w.s.pairs, w.spare_pairs);
+  double dropped_pairs = 0.0;
+  for (const std::vector<double>& terms : dropped)
+    for (const double e : terms) dropped_pairs += e;
   w.s.energy.dissipated += dropped_pairs;
   w.s.energy.dissipated += dropped_walls;
   if (w.polygons) {
@@ -140,38 +163,6 @@ void add_polygon_stiffness(const World& w, std::vector<double>& s) {
         w.table(B.material[b], w.walls.wall_material[w.walls.groups[C.group[k]].wall]);
     s[b] += std::max(2, active) * (pp.kn + (w.friction ? pp.kt : 0.0)) * mob(b);
     k = e;
-  }
-}
-
-// The per-block stiffness sums of the disc pairs (`pairs`: their keys, the order of w.s.pairs)
-// and of the wall contacts, into w.stiffness_sum.
-void add_disc_and_wall_stiffness(World& w, const std::vector<std::uint64_t>& pairs) {
-  // omega_max^2 <= max_i sum_{contacts c of i} k_c |g_c|^2 (Cauchy-Schwarz on the scaled
-  // stiffness matrix); |g|^2 = 1/m_i + 1/m_j (normal) and 1/m_i + R_i^2/I_i + ... (tangential).
-  const BlockArrays& B = w.s.blocks;
-  std::vector<double>& s = w.stiffness_sum;
-  s.assign(B.size(), 0.0);
-  auto rot = [&](int b) { return B.radius[b] * B.radius[b] * B.inv_inertia[b]; };
-  for (std::uint64_t key : pairs) {
-    const int i = static_cast<int>(key_hi(key)), j = static_cast<int>(key_lo(key));
-    const double dx = B.x[j] - B.x[i], dy = B.y[j] - B.y[i], rs = B.radius[i] + B.radius[j];
-    if (dx * dx + dy * dy >= rs * rs) continue;
-    const PairParams& pp = w.table(B.material[i], B.material[j]);
-    double g = pp.kn * (B.inv_mass[i] + B.inv_mass[j]) +
-               (w.friction ? pp.kt * (B.inv_mass[i] + rot(i) + B.inv_mass[j] + rot(j)) : 0.0);
-    if (w.rolling) {  // the rolling spring (contact/rolling.hpp)
-      const double r_eff = B.radius[i] * B.radius[j] / rs;
-      g += rolling_stiffness(pp, r_eff) * (B.inv_inertia[i] + B.inv_inertia[j]);
-    }
-    s[i] += g, s[j] += g;
-  }
-  for (std::size_t k = 0; k < w.s.wall_contacts.size(); ++k) {
-    const int b = w.s.wall_contacts.block[k];
-    const PairParams& pp = w.table(
-        B.material[b], w.walls.wall_material[w.walls.groups[w.s.wall_contacts.group[k]].wall]);
-    // a candidate within the margin: count it (conservative)
-    s[b] += pp.kn * B.inv_mass[b] + (w.friction ? pp.kt * (B.inv_mass[b] + rot(b)) : 0.0);
-    if (w.rolling) s[b] += rolling_stiffness(pp, B.radius[b]) * B.inv_inertia[b];
   }
 }
 

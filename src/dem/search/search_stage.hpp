@@ -1,7 +1,7 @@
 // SearchStage: re-runs the contact search when the margin is used up (or the scene changed),
 // merges the candidates into the persistent contact lists and rebuilds the incidence lists.
-// Above the parallel threshold the disc pairs' merge and the wall contacts' merge with the
-// critical time step's sums run side by side on two threads (search_stage.cpp).
+// On several threads the disc pairs' merge and the critical time step's stiffness sums run by
+// the contact stage's ranges of blocks, each thread on its own blocks (search_stage.cpp).
 #pragma once
 #include "stage.hpp"
 
