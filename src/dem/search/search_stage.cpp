@@ -3,9 +3,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <memory>
 
 #include "block_ranges.hpp"
 #include "contact/rolling.hpp"
@@ -40,9 +42,12 @@ void run_search(World& w) {
   // The merge of the disc pairs (with the positions kept for the search trigger) and the
   // critical time step's stiffness sums, by the contact stage's ranges of blocks
   // (block_ranges.hpp): each thread merges and sums its own blocks' slices of the lists, which it
-  // wrote in the contact stage and reads there next (contact_lists.hpp, stiffness_sums.hpp). The
-  // last thread also merges the wall contacts, which the sums' second phase reads. Each range
-  // keeps the one-pass order, so the results are the same bits on any number of threads.
+  // wrote in the contact stage and reads there next (contact_lists.hpp, stiffness_sums.hpp). A
+  // range's sums (the second phase) need the lower ranges' seam terms (the first phase) and the
+  // wall contacts, which the first range merges: each range waits for the ranges below it only,
+  // so the first never waits and the others seldom do (a busier range's first phase, a pile's
+  // upper blocks with more new pairs, runs meanwhile). Each range keeps the one-pass order, so
+  // the results are the same bits on any number of threads.
   const std::size_t nr = static_cast<std::size_t>(ranges.count);
   const std::vector<std::uint64_t>& keys = w.candidates.block_pairs;
   begin_pair_merge(w.s.pairs, w.spare_pairs, keys.size());
@@ -52,6 +57,8 @@ void run_search(World& w) {
   std::vector<SeamTerms> seams(nr);
   double dropped_walls = 0.0;
   std::vector<std::exception_ptr> error(nr);  // an exception may not leave the region: rethrown
+  std::unique_ptr<std::atomic<bool>[]> seamed(new std::atomic<bool>[nr]);  // first phase done
+  for (std::size_t q = 0; q < nr; ++q) seamed[q].store(false, std::memory_order_relaxed);
   auto guarded = [&](std::size_t q, auto&& work) {
     if (error[q]) return;
     try {
@@ -62,31 +69,38 @@ void run_search(World& w) {
   };
 #pragma omp parallel num_threads(ranges.count) if (ranges.count > 1)
   {
-    const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    for (std::size_t q = static_cast<std::size_t>(t); q < nr; q += static_cast<std::size_t>(team))
+    // A thread takes ranges t, t + team, ...: all their first phases, then their second phases
+    // in order (so a wait is only ever on first phases, which wait for nothing).
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+    for (std::size_t q = t; q < nr; q += team) {
       guarded(q, [&] {
         const std::int32_t b0 = static_cast<std::int32_t>(ranges.at[q]);
         const std::int32_t b1 = static_cast<std::int32_t>(ranges.at[q + 1]);
-        merge_pair_range(w.s.pairs, w.spare_pairs, keys, B.inv_mass, B.material, w.table, b0, b1,
-                         dropped[q]);
-        std::copy(B.x.begin() + b0, B.x.begin() + b1, w.search_x.begin() + b0);
-        std::copy(B.y.begin() + b0, B.y.begin() + b1, w.search_y.begin() + b0);
-        stiffness_seam(w, keys, b0, b1, seams[q]);
-        if (q + 1 == nr) {
+        if (q == 0) {
           dropped_walls = merge_wall_contacts(w.s.wall_contacts, w.candidates.wall_pairs, w.walls,
                                               B.inv_mass, B.material, w.table);
           w.incidence.build(w.s.wall_contacts, B.size());
         }
+        stiffness_seam(w, keys, b0, b1, seams[q]);
+        merge_pair_range(w.s.pairs, w.spare_pairs, keys, B.inv_mass, B.material, w.table, b0, b1,
+                         dropped[q]);
+        std::copy(B.x.begin() + b0, B.x.begin() + b1, w.search_x.begin() + b0);
+        std::copy(B.y.begin() + b0, B.y.begin() + b1, w.search_y.begin() + b0);
       });
-#pragma omp barrier
-    bool failed = false;
-    for (const std::exception_ptr& e : error) failed |= static_cast<bool>(e);
-    if (!failed)
-      for (std::size_t q = static_cast<std::size_t>(t); q < nr; q += static_cast<std::size_t>(team))
+      seamed[q].store(true, std::memory_order_release);
+    }
+    for (std::size_t q = t; q < nr; q += team) {
+      for (std::size_t p = 0; p < q; ++p)
+        while (!seamed[p].load(std::memory_order_acquire)) spin_pause();
+      bool failed = false;
+      for (std::size_t p = 0; p <= q; ++p) failed |= static_cast<bool>(error[p]);
+      if (!failed)
         guarded(q, [&] {
           stiffness_range(w, keys, static_cast<std::int32_t>(ranges.at[q]),
                           static_cast<std::int32_t>(ranges.at[q + 1]), seams, q);
         });
+    }
   }
   for (const std::exception_ptr& e : error)
     if (e) std::rethrow_exception(e);
