@@ -129,12 +129,18 @@ void NbsSearch::find(const SearchInput& in, Candidates& out) {
       const std::uint32_t a = static_cast<std::uint32_t>(keyed_[k] & block_mask);
       return walk_key(f.row(in.y[a]), f.col(in.x[a]));
     };
-    std::size_t count = 0;
+    std::size_t count = lo < hi ? 1 : 0;
     std::uint64_t last_key = 0;
-    for (std::size_t k = lo; k < hi; ++k) {
-      const std::uint64_t ck = cell_key(k);
-      count += static_cast<std::size_t>((k == lo) | (ck != last_key));
-      last_key = ck;
+    if (packed) {  // a packed key's cell is its bits above the block's (vector compares)
+      const std::uint64_t* sorted = keyed_.data();
+      for (std::size_t k = lo + 1; k < hi; ++k)
+        count += static_cast<std::size_t>((sorted[k] >> bb) != (sorted[k - 1] >> bb));
+    } else {
+      for (std::size_t k = lo; k < hi; ++k) {
+        const std::uint64_t ck = cell_key(k);
+        count += static_cast<std::size_t>(k > lo && ck != last_key);
+        last_key = ck;
+      }
     }
     list.resize(count + 1);
     Cell* cell = list.data();
