@@ -53,14 +53,8 @@ void merge_pair_range(const BlockPairs& pairs, BlockPairs& out,
                       const std::vector<std::uint16_t>& mat, const PairTable& table,
                       std::int32_t b0, std::int32_t b1, std::vector<double>& dropped) {
   // The blocks' slices: candidates from (b0, 0) up to (b1, 0), old pairs from i = b0 up to b1.
-  const auto key_at = [](std::int32_t b) {
-    return std::uint64_t{static_cast<std::uint32_t>(b)} << 32;
-  };
-  const std::size_t k0 = static_cast<std::size_t>(
-      std::lower_bound(cand.begin(), cand.end(), key_at(b0)) - cand.begin());
-  const std::size_t k1 = static_cast<std::size_t>(
-      std::lower_bound(cand.begin() + static_cast<std::ptrdiff_t>(k0), cand.end(), key_at(b1)) -
-      cand.begin());
+  const auto [k0, k1] =
+      first_block_slice(cand, static_cast<std::uint32_t>(b0), static_cast<std::uint32_t>(b1));
   std::size_t o = static_cast<std::size_t>(std::lower_bound(pairs.i.begin(), pairs.i.end(), b0) -
                                            pairs.i.begin());
   const std::size_t o1 = static_cast<std::size_t>(

@@ -11,7 +11,7 @@
 // wide pile; a cell on a band's edge finds its neighbours in the next band with a pointer that
 // only advances, too. (A pile narrower than a band is walked row by row, the order in which a
 // generator numbers its blocks: the walk then reads the blocks nearly in turn. Bands 32 cells
-// wide were 3-5 % slower a search at 40,000 discs and no faster at 1e6: docs/performance.md.) The
+// wide were 2-8 % slower a search at 40,000 discs and no faster at 1e6: docs/performance.md.) The
 // walk reads a copy of the blocks made in walk order and writes pairs without a branch. Walls: each
 // piece is matched with the occupied cells of its bounding rectangle (one binary search per row and
 // occupied band of the rectangle; a piece's rectangle is at most a cell thick), so a long floor

@@ -5,8 +5,10 @@
 // NBS (the default, O(N) time and memory), the full cell grid (memory grows with the domain's
 // area) and all pairs (N^2, the reference). Tests compare them pair for pair.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "model/scene.hpp"
@@ -47,6 +49,14 @@ inline std::uint32_t key_hi(std::uint64_t k) {
 }
 inline std::uint32_t key_lo(std::uint64_t k) {
   return static_cast<std::uint32_t>(k);
+}
+// [first, last): the keys (sorted) whose first block lies in [b0, b1).
+inline std::pair<std::size_t, std::size_t> first_block_slice(const std::vector<std::uint64_t>& keys,
+                                                             std::uint32_t b0, std::uint32_t b1) {
+  const auto first = std::lower_bound(keys.begin(), keys.end(), pair_key(b0, 0));
+  const auto last = std::lower_bound(first, keys.end(), pair_key(b1, 0));
+  return {static_cast<std::size_t>(first - keys.begin()),
+          static_cast<std::size_t>(last - keys.begin())};
 }
 
 class Search {

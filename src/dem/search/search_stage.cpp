@@ -10,7 +10,6 @@
 #include <memory>
 
 #include "block_ranges.hpp"
-#include "contact/rolling.hpp"
 #include "geometry/closest_point.hpp"
 #include "model/piece_distance.hpp"
 #include "parallel.hpp"
@@ -60,7 +59,6 @@ void run_search(World& w) {
   std::unique_ptr<std::atomic<bool>[]> seamed(new std::atomic<bool>[nr]);  // first phase done
   for (std::size_t q = 0; q < nr; ++q) seamed[q].store(false, std::memory_order_relaxed);
   auto guarded = [&](std::size_t q, auto&& work) {
-    if (error[q]) return;
     try {
       work();
     } catch (...) {

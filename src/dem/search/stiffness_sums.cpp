@@ -9,17 +9,23 @@
 namespace dem {
 
 namespace {
+// R^2 / I of block b: a tangential spring's rotational share of |g|^2.
+double rotational(const BlockArrays& B, int b) {
+  return B.radius[b] * B.radius[b] * B.inv_inertia[b];
+}
+
 // omega_max^2 <= max_i sum_{contacts c of i} k_c |g_c|^2 (Cauchy-Schwarz on the scaled stiffness
 // matrix); |g|^2 = 1/m_i + 1/m_j (normal) and 1/m_i + R_i^2/I_i + ... (tangential). A pair's
 // term, or -1 when the two discs do not touch (they add nothing).
 double pair_term(const World& w, std::int32_t i, std::int32_t j) {
   const BlockArrays& B = w.s.blocks;
-  auto rot = [&](int b) { return B.radius[b] * B.radius[b] * B.inv_inertia[b]; };
   const double dx = B.x[j] - B.x[i], dy = B.y[j] - B.y[i], rs = B.radius[i] + B.radius[j];
   if (dx * dx + dy * dy >= rs * rs) return -1.0;
   const PairParams& pp = w.table(B.material[i], B.material[j]);
-  double g = pp.kn * (B.inv_mass[i] + B.inv_mass[j]) +
-             (w.friction ? pp.kt * (B.inv_mass[i] + rot(i) + B.inv_mass[j] + rot(j)) : 0.0);
+  double g =
+      pp.kn * (B.inv_mass[i] + B.inv_mass[j]) +
+      (w.friction ? pp.kt * (B.inv_mass[i] + rotational(B, i) + B.inv_mass[j] + rotational(B, j))
+                  : 0.0);
   if (w.rolling) {  // the rolling spring (contact/rolling.hpp)
     const double r_eff = B.radius[i] * B.radius[j] / rs;
     g += rolling_stiffness(pp, r_eff) * (B.inv_inertia[i] + B.inv_inertia[j]);
@@ -27,21 +33,13 @@ double pair_term(const World& w, std::int32_t i, std::int32_t j) {
   return g;
 }
 
-// The slice of `keys` whose first block lies in [b0, b1).
-std::pair<std::size_t, std::size_t> key_slice(const std::vector<std::uint64_t>& keys,
-                                              std::int32_t b0, std::int32_t b1) {
-  const auto at = [](std::int32_t b) { return std::uint64_t{static_cast<std::uint32_t>(b)} << 32; };
-  const auto first = std::lower_bound(keys.begin(), keys.end(), at(b0));
-  const auto last = std::lower_bound(first, keys.end(), at(b1));
-  return {static_cast<std::size_t>(first - keys.begin()),
-          static_cast<std::size_t>(last - keys.begin())};
-}
 }  // namespace
 
 void stiffness_seam(const World& w, const std::vector<std::uint64_t>& keys, std::int32_t b0,
                     std::int32_t b1, SeamTerms& seam) {
   seam.clear();
-  const auto [k0, k1] = key_slice(keys, b0, b1);
+  const auto [k0, k1] =
+      first_block_slice(keys, static_cast<std::uint32_t>(b0), static_cast<std::uint32_t>(b1));
   for (std::size_t k = k0; k < k1; ++k) {
     const std::int32_t j = static_cast<std::int32_t>(key_lo(keys[k]));
     if (j >= b1) seam.emplace_back(j, pair_term(w, static_cast<std::int32_t>(key_hi(keys[k])), j));
@@ -58,7 +56,8 @@ void stiffness_range(World& w, const std::vector<std::uint64_t>& keys, std::int3
     for (const auto& [j, g] : seams[q])
       if (j >= b0 && j < b1 && g >= 0.0) s[j] += g;
   // Then this range's pairs in order; a seam pair's term is the next on the range's own list.
-  const auto [k0, k1] = key_slice(keys, b0, b1);
+  const auto [k0, k1] =
+      first_block_slice(keys, static_cast<std::uint32_t>(b0), static_cast<std::uint32_t>(b1));
   const SeamTerms& own = seams[range];
   std::size_t next = 0;
   for (std::size_t k = k0; k < k1; ++k) {
@@ -73,14 +72,13 @@ void stiffness_range(World& w, const std::vector<std::uint64_t>& keys, std::int3
   // Then the range's wall contacts (sorted by block): a candidate within the margin counts
   // (conservative).
   const WallContacts& C = w.s.wall_contacts;
-  auto rot = [&](int b) { return B.radius[b] * B.radius[b] * B.inv_inertia[b]; };
   for (std::size_t k = static_cast<std::size_t>(
            std::lower_bound(C.block.begin(), C.block.end(), b0) - C.block.begin());
        k < C.size() && C.block[k] < b1; ++k) {
     const int b = C.block[k];
     const PairParams& pp =
         w.table(B.material[b], w.walls.wall_material[w.walls.groups[C.group[k]].wall]);
-    s[b] += pp.kn * B.inv_mass[b] + (w.friction ? pp.kt * (B.inv_mass[b] + rot(b)) : 0.0);
+    s[b] += pp.kn * B.inv_mass[b] + (w.friction ? pp.kt * (B.inv_mass[b] + rotational(B, b)) : 0.0);
     if (w.rolling) s[b] += rolling_stiffness(pp, B.radius[b]) * B.inv_inertia[b];
   }
 }
